@@ -48,6 +48,11 @@ struct Climate {
   /// Optional historical state series for replay ([state_series], written by
   /// climate-from-series; read on demand with series::read_state_series): resolved path or "".
   std::string state_series_file;
+  /// Optional metocean series on the chain's time step ([series], written by
+  /// climate-from-series: time_utc, hs_m, tz_s, tp_s, direction_deg): resolved path or "".
+  /// With it, jobs at a limiting Hs are counted from the series itself (docs/method.md,
+  /// "Job limits on series climates").
+  std::string series_file;
   std::vector<std::string> notes;            ///< normalisations and assumptions made while reading
 
   /// The chain, or an InputError naming the folder when the climate has none.

@@ -22,6 +22,73 @@ JobSummaryRow summarise(const std::string& method, const jobs::DurationDistribut
   return r;
 }
 
+JobSummaryRow summarise(const jobs::JobRun& run) {
+  JobSummaryRow r = summarise(jobs::to_string(run.method), run.distribution);
+  r.mean_h = run.mean_h;
+  r.std_h = run.std_h;
+  r.standard_error_h = run.standard_error_h;
+  r.realisations = run.realisations;
+  r.unresolved_tail = run.unresolved_tail;
+  return r;
+}
+
+void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, const std::string& prefix) {
+  if (runs.empty()) return;
+  bool plain = true;
+  for (const auto& r : runs) plain = plain && r.start_month == 0 && r.method != jobs::JobMethod::replay;
+  const std::vector<std::string> columns{"method", "mean_h", "std_h", "p10_h", "p50_h", "p90_h", "mean_interruptions",
+                                         "mean_downtime_h", "mean_penalty_h", "standard_error_h", "realisations",
+                                         "unresolved_tail_probability"};
+  std::vector<std::string> header = columns;
+  if (!plain) header.insert(header.begin(), "start_month");
+  csv::Writer w(header);
+  csv::Writer cdf({"start_month", "method", "duration_h", "probability_not_exceeded"});
+  auto month = [](unsigned m) { return m == 0 ? std::string("all") : std::to_string(m); };
+  for (const auto& run : runs) {
+    const JobSummaryRow r = summarise(run);
+    if (!plain) w.cell(month(run.start_month));
+    w.cell(r.method).cell(r.mean_h).cell(r.std_h).cell(r.p10_h).cell(r.p50_h).cell(r.p90_h).cell(r.mean_interruptions)
+        .cell(r.mean_downtime_h).cell(r.mean_penalty_h).cell(r.standard_error_h).cell(r.realisations).cell(r.unresolved_tail);
+    w.end_row();
+    double cumulative = 0.0;
+    for (std::size_t k = 0; k < run.distribution.pmf.size(); ++k) {
+      cumulative += run.distribution.pmf[k];
+      if (run.distribution.pmf[k] == 0.0 && cumulative == 0.0) continue;
+      cdf.cell(month(run.start_month)).cell(r.method).cell(jobs::duration_at(run.distribution, k + 1)).cell(std::min(cumulative, 1.0));
+      cdf.end_row();
+      if (cumulative >= 1.0 - 1e-9) break;
+    }
+  }
+  out.add(prefix + "job_duration_summary.csv", w.text());
+  out.add(prefix + "job_duration_cdf.csv", cdf_csv(runs.front().distribution));
+  if (plain) {
+    for (std::size_t i = 1; i < runs.size(); ++i)
+      out.add(prefix + "job_duration_cdf_" + (runs[i].method == jobs::JobMethod::monte_carlo ? "monte_carlo" : "exact") + ".csv",
+              cdf_csv(runs[i].distribution));
+  } else {
+    out.add(prefix + "job_duration_cdf_by_start_month.csv", cdf.text());
+  }
+}
+
+void note_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out) {
+  bool replay = false, seasonal = false;
+  for (const auto& r : runs) {
+    replay = replay || r.method == jobs::JobMethod::replay;
+    seasonal = seasonal || r.start_month != 0;
+  }
+  out.note("job_duration_summary.csv: mean_downtime_h is the mean time waiting for workable weather (including before "
+           "the first start); mean_penalty_h the mean worked time lost to penalties; elapsed = work + downtime + penalty");
+  if (replay)
+    out.note("replay: realisations = starts whose job finished within the record; unresolved_tail_probability = the "
+             "fraction of starts whose job did not finish before a gap or the end of the record (left out, so the "
+             "replay mean is biased low by them); standard_error_h is 0: consecutive starts are not independent");
+  if (seasonal)
+    out.note("start_month m: the job starts at 00:00 on the 1st of month m; the chain switches matrices at month "
+             "boundaries of a 365-day year; the start state is drawn from the stationary distribution of month m's matrix");
+  if (replay || seasonal)
+    out.note("job_duration_cdf.csv holds the first row's CDF; job_duration_cdf_by_start_month.csv every row's");
+}
+
 void JobReport::add_exact(const jobs::DurationDistribution& d) {
   rows_.push_back(summarise("exact", d));
   cdfs_.emplace_back("exact", d);

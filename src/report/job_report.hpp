@@ -7,6 +7,7 @@
 
 #include "core/output_folder.hpp"
 #include "jobs/job_duration.hpp"
+#include "jobs/job_runs.hpp"
 
 namespace workability::report {
 
@@ -20,6 +21,16 @@ struct JobSummaryRow {
 };
 
 [[nodiscard]] JobSummaryRow summarise(const std::string& method, const jobs::DurationDistribution& d);
+/// A run's row: the distribution's quantiles with the run's own mean, spread and counts.
+[[nodiscard]] JobSummaryRow summarise(const jobs::JobRun& run);
+
+/// The runs of one job (jobs/job_runs.hpp) under `prefix`. Without start months and replay:
+/// the plain layout of JobReport. Otherwise job_duration_summary.csv with a leading
+/// start_month column, one row per run, job_duration_cdf.csv with the first run's CDF and
+/// job_duration_cdf_by_start_month.csv with every run's (docs/formats/jobs.md).
+void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, const std::string& prefix);
+/// The notes.txt lines that say what the job tables of these runs mean (once per output).
+void note_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out);
 
 class JobReport {
  public:

@@ -63,8 +63,15 @@ std::string workability_csv(const operability::LimitTable& t, const std::vector<
 
 void write_study(const study::StudyResult& r, OutputFolder& out) {
   for (const auto& n : r.notes) out.note(n);
-  csv::Writer summary({"vessel", "heading_deg", "workability_pct", "mean_h", "p50_h", "p90_h", "std_h", "p10_h",
-                       "mean_interruptions", "mean_downtime_h", "chain_workable_pct", "workable_states", "method"});
+  const bool by_month = !r.spec.job.start_months.empty();
+  std::vector<std::string> columns{"vessel", "heading_deg"};
+  if (by_month) columns.emplace_back("start_month");
+  for (const char* c : {"workability_pct", "mean_h", "p50_h", "p90_h", "std_h", "p10_h", "mean_interruptions",
+                        "mean_downtime_h", "job_limit_hs_m", "job_resume_limit_hs_m", "job_limit_tz_s", "job_workable_pct",
+                        "method"})
+    columns.emplace_back(c);
+  csv::Writer summary(columns);
+  const bool series = r.job_climate && r.job_climate->series;
   for (const auto& v : r.vessels) {
     for (const auto& n : v.notes) out.note(n);
     const std::string dir = v.name + "/";
@@ -80,52 +87,68 @@ void write_study(const study::StudyResult& r, OutputFolder& out) {
       }
       out.add(dir + "workability_over_headings.csv", w.text());
     }
-    if (v.state_limits) {
-      out.add(dir + "chain_state_limits.csv", limiting_hs_csv(*v.state_limits));
-      csv::Writer states({"heading_deg", "state", "hs_upper_m", "tz_s", "stop_workable", "resume_workable"});
+    if (v.job_limits) {
+      out.add(dir + "job_limits.csv", limiting_hs_csv(*v.job_limits));
+      csv::Writer states({"heading_deg", "state", "label", series ? "utilisation_lower" : "hs_lower_m",
+                          series ? "utilisation_upper" : "hs_upper_m", "stop_workable", "resume_workable"});
       for (const auto& hj : v.jobs)
-        for (std::size_t s = 0; s < hj.stop_workable.size(); ++s) {
-          const auto& cls = r.job_climate->states[s];
-          states.cell(deg(hj.heading_rad)).cell(s + 1);
+        for (std::size_t s = 0; s < hj.weather.states.size(); ++s) {
+          const auto& cls = hj.weather.states[s];
+          states.cell(deg(hj.heading_rad)).cell(s + 1).cell(cls.label).cell(cls.hs_lower_m);
           if (std::isfinite(cls.hs_upper_m)) states.cell(cls.hs_upper_m); else states.cell("");
-          states.cell(*cls.tz_s).cell(hj.stop_workable[s] ? "yes" : "no").cell(hj.resume_workable[s] ? "yes" : "no");
+          states.cell(hj.weather.stop_workable[s] ? "yes" : "no").cell(hj.weather.resume_workable[s] ? "yes" : "no");
           states.end_row();
         }
-      out.add(dir + "chain_states.csv", states.text());
+      out.add(dir + "job_states.csv", states.text());
     }
     for (std::size_t ih = 0; ih < r.spec.heading_rad.size(); ++ih) {
       const double h = deg(r.spec.heading_rad[ih]);
       const study::HeadingJob* hj = ih < v.jobs.size() ? &v.jobs[ih] : nullptr;
-      JobReport jr;
-      if (hj && hj->exact) jr.add_exact(*hj->exact);
-      if (hj && hj->monte_carlo) jr.add_monte_carlo(*hj->monte_carlo);
-      summary.cell(v.name).cell(h);
-      if (v.scatter_limits) summary.cell(100.0 * v.workability.back()[ih]); else summary.cell("");
-      if (!jr.rows().empty()) {
-        const auto& row = jr.rows().front();
-        summary.cell(row.mean_h).cell(row.p50_h).cell(row.p90_h).cell(row.std_h).cell(row.p10_h).cell(row.mean_interruptions)
-            .cell(row.mean_downtime_h);
-      } else {
-        for (int i = 0; i < 7; ++i) summary.cell("");
+      const std::string pct = v.scatter_limits ? csv::format_number(100.0 * v.workability.back()[ih]) : std::string();
+      if (!hj) {
+        summary.cell(v.name).cell(h);
+        if (by_month) summary.cell("");
+        summary.cell(pct);
+        for (int i = 0; i < 12; ++i) summary.cell("");
+        summary.end_row();
+        continue;
       }
-      if (hj) {
-        summary.cell(100.0 * hj->chain_workable_fraction);
-        std::size_t k = 0;
-        while (k < hj->stop_workable.size() && hj->stop_workable[k]) ++k;
-        summary.cell(k == 0 ? std::string("none") : fmt::format("1-{}", k));
-      } else {
-        summary.cell("").cell("");
+      // One summary row per start month: the first method's run.
+      std::vector<const jobs::JobRun*> firsts;
+      for (const auto& run : hj->runs)
+        if (firsts.empty() || firsts.back()->start_month != run.start_month) firsts.push_back(&run);
+      for (const jobs::JobRun* run : firsts) {
+        const JobSummaryRow row = summarise(*run);
+        summary.cell(v.name).cell(h);
+        if (by_month) summary.cell(static_cast<long long>(run->start_month));
+        summary.cell(pct).cell(row.mean_h).cell(row.p50_h).cell(row.p90_h).cell(row.std_h).cell(row.p10_h)
+            .cell(row.mean_interruptions).cell(row.mean_downtime_h);
+        if (hj->unlimited) summary.cell("").cell("").cell("");
+        else summary.cell(hj->limit.stop_hs_m).cell(hj->limit.resume_hs_m).cell(hj->limit.stop_tz_s);
+        summary.cell(100.0 * hj->weather.workable_fraction).cell(row.method);
+        summary.end_row();
       }
-      summary.cell(jr.rows().empty() ? std::string("") : jr.rows().front().method);
-      summary.end_row();
-      if (!jr.rows().empty()) jr.write_into(out, fmt::format("{}jobs_heading_{}/", dir, h));
+      write_job_runs(hj->runs, out, fmt::format("{}jobs_heading_{}/", dir, h));
     }
   }
   out.add("study_summary.csv", summary.text());
+  if (r.job_climate) {
+    std::vector<jobs::JobRun> all;
+    for (const auto& v : r.vessels)
+      for (const auto& hj : v.jobs) all.insert(all.end(), hj.runs.begin(), hj.runs.end());
+    note_job_runs(all, out);
+    out.note(series ? "study_summary.csv: job durations with every step of " + r.job_climate->climate.name +
+                          "'s series workable when its Hs lies under the vessel's limiting Hs at the step's own Tz; "
+                          "job_limit_hs_m is that limit on the climate's Tz(Hs) relation (for reference)"
+                    : "study_summary.csv: job durations on the chain of " + r.job_climate->climate.name +
+                          " refined at each vessel's own limit: job_limit_hs_m (stop) and job_resume_limit_hs_m, where the "
+                          "limiting-Hs curve meets the climate's Tz(Hs) relation (at job_limit_tz_s); docs/method.md, "
+                          "\"Job limits\"");
+    out.note("study_summary.csv: job_workable_pct is the job climate's time fraction within the stop limit");
+  }
   out.note("study_summary.csv: workability_pct on the scatter diagram of " +
-           (r.scatter_climate ? r.scatter_climate->name : std::string("(none)")) + "; job durations on the chain of " +
-           (r.job_climate ? r.job_climate->name : std::string("(none)")) +
-           "; a scatter cell or chain state is workable only when its whole Hs class lies under the limiting Hs at its period");
+           (r.scatter_climate ? r.scatter_climate->name : std::string("(none)")) +
+           "; a scatter cell counts as workable only when its whole Hs class lies under the limiting Hs at its period");
 }
 
 }  // namespace workability::report

@@ -38,13 +38,12 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
     for (const auto& n : result.scatter_climate->notes) result.notes.push_back(n);
   }
   if (!spec.job_climate.empty()) {
-    result.job_climate = climate::read_climate(spec.job_climate);
-    (void)result.job_climate->require_chain();
-    for (const auto& s : result.job_climate->states)
-      if (!s.tz_s)
-        throw InputError(spec.job_climate + "/states.csv", "column tz_s",
-                         "the study needs a representative Tz per sea state to decide which states are workable");
-    for (const auto& n : result.job_climate->notes) result.notes.push_back(n);
+    result.job_climate = read_job_climate(spec.job_climate, spec.file);
+    for (const auto& n : result.job_climate->climate.notes) result.notes.push_back(n);
+    if (result.scatter_climate && result.scatter_climate->folder != result.job_climate->climate.folder)
+      result.notes.push_back(fmt::format("workability_pct comes from the scatter diagram of {}, job durations from {}: two "
+                                         "different climates (possibly different sites), so the two columns need not agree",
+                                         result.scatter_climate->name, result.job_climate->climate.name));
   }
   const criteria::CriteriaSet base_criteria = criteria::read_criteria(spec.criteria_file);
   const bool spread = spec.limits.spreading.kind != waves::SpreadingKind::long_crested;
@@ -75,44 +74,15 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
     }
     if (result.job_climate) {
       progress.say(fmt::format("study: {}: job durations ...", vs.name));
-      const climate::Climate& jc = *result.job_climate;
-      std::vector<double> state_tz;
-      for (const auto& s : jc.states) state_tz.push_back(*s.tz_s);
-      vr.state_limits = operability::limiting_hs(responses.raos, set, spec.heading_rad, state_tz, spec.limits, nonlinear,
-                                                 responses.sea_state_raos);
-      const auto states = operability::state_workability(*vr.state_limits, jc.states);
-      const auto& chain = jc.require_chain();
-      const auto process = climate::stationary_process(chain);
-      const Eigen::VectorXd pi = climate::stationary_distribution(chain.transition);
-      for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih) {
-        HeadingJob hj;
-        hj.heading_rad = spec.heading_rad[ih];
-        hj.stop_workable = states.stop[ih];
-        hj.resume_workable = states.resume[ih];
-        for (std::size_t s = 0; s < hj.stop_workable.size(); ++s)
-          if (hj.stop_workable[s]) hj.chain_workable_fraction += pi(static_cast<Eigen::Index>(s));
-        bool any = false;
-        for (bool b : hj.resume_workable) any = any || b;
-        if (!any) {
-          vr.notes.push_back(fmt::format("{}: heading {} deg: no sea state of {} is workable; no job duration", vs.name,
-                                         deg(hj.heading_rad), jc.name));
-          vr.jobs.push_back(hj);
-          continue;
-        }
-        jobs::JobModel job;
-        job.work_h = spec.job.hours;
-        jobs::parse_penalty(spec.job.penalty, spec.file + ": field job.penalty", job);
-        job.stop_workable = hj.stop_workable;
-        job.resume_workable = hj.resume_workable;
-        for (const auto& e : jobs::validate(job, chain.time_step_h, chain.state_count())) throw InputError(spec.file, "job", e);
-        if (spec.job.method != "monte-carlo") hj.exact = jobs::exact_distribution(job, process, pi);
-        if (spec.job.method != "exact") {
-          jobs::SimulationOptions so;
-          so.realisations = spec.job.realisations;
-          so.seed = spec.job.seed;
-          hj.monte_carlo = jobs::simulate(job, process, pi, so);
-        }
-        vr.jobs.push_back(hj);
+      const JobClimate& jc = *result.job_climate;
+      vr.job_limits = operability::limiting_hs(responses.raos, set, spec.heading_rad, job_limit_periods(jc), spec.limits,
+                                               nonlinear, responses.sea_state_raos);
+      vr.jobs = job_durations(spec.job, jc, *vr.job_limits, spec.file);
+      for (const auto& hj : vr.jobs) {
+        for (const auto& n : hj.weather.notes) vr.notes.push_back(fmt::format("{}: heading {:g} deg: {}", vs.name, deg(hj.heading_rad), n));
+        if (hj.unlimited)
+          vr.notes.push_back(fmt::format("{}: heading {:g} deg: no criterion limits the job on {}: every state is workable",
+                                         vs.name, deg(hj.heading_rad), jc.climate.name));
       }
     }
     for (const auto& [kind, entry] : *responses.runtime_notes)

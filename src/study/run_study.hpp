@@ -11,18 +11,11 @@
 #include "climate/climate.hpp"
 #include "core/progress.hpp"
 #include "jobs/job_duration.hpp"
+#include "study/job_durations.hpp"
 #include "study/study_spec.hpp"
 #include "workability/limiting_hs.hpp"
 
 namespace workability::study {
-
-struct HeadingJob {
-  double heading_rad = 0.0;
-  std::vector<bool> stop_workable, resume_workable;  ///< per chain state
-  double chain_workable_fraction = 0.0;              ///< stationary probability of the stop-workable states
-  std::optional<jobs::DurationDistribution> exact;
-  std::optional<jobs::SimulationResult> monte_carlo;
-};
 
 struct VesselResult {
   std::string name;
@@ -30,7 +23,8 @@ struct VesselResult {
   /// [criterion index, or criteria.size() for the set][heading] workability [-]
   std::vector<std::vector<double>> workability;
   std::vector<double> weighted_workability;  ///< over the heading distribution, per criterion + set
-  std::optional<operability::LimitTable> state_limits;  ///< periods: the chain states' Tz
+  /// periods: job_limit_periods of the job climate (the states' Tz and between; a series' Tz range)
+  std::optional<operability::LimitTable> job_limits;
   std::vector<HeadingJob> jobs;
   std::vector<std::string> notes;
 };
@@ -38,7 +32,7 @@ struct VesselResult {
 struct StudyResult {
   StudySpec spec;
   std::optional<climate::Climate> scatter_climate;
-  std::optional<climate::Climate> job_climate;
+  std::optional<JobClimate> job_climate;
   std::vector<VesselResult> vessels;
   std::vector<std::string> notes;
 };

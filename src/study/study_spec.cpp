@@ -74,14 +74,26 @@ StudySpec read_study(const std::string& path) {
     s.scatter_climate = sc->resolve(sc->string("climate"));
   }
   if (auto j = t.optional_table("job")) {
-    j->check_keys({"climate", "hours", "penalty", "method", "realisations", "seed"});
+    j->check_keys({"climate", "hours", "penalty", "method", "start_month", "realisations", "seed"});
     s.job_climate = j->resolve(j->string("climate"));
-    s.job.hours = j->number("hours");
-    if (!(s.job.hours > 0.0)) throw InputError(path, "field job.hours", "must be > 0 hours");
-    s.job.penalty = j->optional_string("penalty").value_or("none");
-    s.job.method = j->optional_string("method").value_or("exact");
-    if (s.job.method != "exact" && s.job.method != "monte-carlo" && s.job.method != "both")
-      throw InputError(path, "field job.method", "expected exact, monte-carlo or both");
+    s.job.model.work_h = j->number("hours");
+    if (!(s.job.model.work_h > 0.0)) throw InputError(path, "field job.hours", "must be > 0 hours");
+    jobs::parse_penalty(j->optional_string("penalty").value_or("none"), path + ": field job.penalty", s.job.model);
+    s.job.methods = jobs::parse_job_methods(j->optional_string("method").value_or("exact"), path + ": field job.method");
+    if (j->contains("start_month")) {
+      // One month (1..12 or "mar"), a list of them, or "all".
+      std::string months;
+      try {
+        months = j->string("start_month");
+      } catch (const InputError&) {
+        try {
+          for (double m : j->numbers("start_month")) months += (months.empty() ? "" : ",") + fmt::format("{:g}", m);
+        } catch (const InputError&) {
+          months = std::to_string(j->integer("start_month"));
+        }
+      }
+      s.job.start_months = jobs::parse_start_months(months, path + ": field job.start_month");
+    }
     if (auto r = j->optional_integer("realisations")) {
       if (*r < 1) throw InputError(path, "field job.realisations", "must be >= 1");
       s.job.realisations = static_cast<std::size_t>(*r);

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "hydro/vessel.hpp"
+#include "jobs/job_model.hpp"
+#include "jobs/job_runs.hpp"
 #include "workability/limiting_hs.hpp"
 
 namespace workability::study {
@@ -29,10 +31,11 @@ struct VesselSpec {
   std::optional<hydro::HydrodynamicMethod> hydrodynamics;
 };
 
+/// The study's job (docs/formats/study.md, "[job]"), parsed and checked when the study is read.
 struct JobSpec {
-  double hours = 240.0;             ///< net working time [h]
-  std::string penalty = "none";     ///< none, lost-work:P, restart-delay:P
-  std::string method = "exact";     ///< exact, monte-carlo, both
+  jobs::JobModel model;             ///< work_h and penalty; the workable states come from each vessel's limit
+  std::vector<jobs::JobMethod> methods{jobs::JobMethod::exact};  ///< exact, monte-carlo, both, replay, exact+replay
+  std::vector<unsigned> start_months;  ///< 1..12; empty: the stationary chain (and all replay starts)
   std::size_t realisations = 100'000;
   std::uint64_t seed = 1;
 };

@@ -29,7 +29,7 @@ workability_cli_error(penalty_syntax "--penalty: expected none, lost-work:P or r
 workability_cli_error(missing_climate "nowhere/climate.toml: no climate manifest" jobs --climate ${CMAKE_BINARY_DIR}/nowhere --workable-states 3 --job-hours 240)
 workability_cli_error(scatter_only_climate "has no transition matrix" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --workable-states 3 --job-hours 240)
 workability_cli_error(negative_hours "--job-hours: must be > 0" jobs --climate ${NS} --workable-states 3 --job-hours -5)
-workability_cli_error(missing_option "--workable-states is required" jobs --climate ${NS} --job-hours 5)
+workability_cli_error(missing_option "--workable-states: give exactly one of --workable-states K, --limiting-hs H or --limits FILE" jobs --climate ${NS} --job-hours 5)
 
 # Bad climate files, written by the test itself.
 set(BAD ${CMAKE_BINARY_DIR}/cli_bad_climates)

@@ -38,8 +38,8 @@ workability_series_error(no_hs_column "--hs-column: name the Hs column" climate-
 workability_series_error(unknown_column "tiny.csv: .*swh" climate-from-series --input ${SERIES_INPUT}/tiny.csv --hs-column swh --classes 0,1)
 workability_series_error(bad_value "bad_value.csv: line 3, column hs: expected a finite number, got 'high'" climate-from-series --input ${SERIES_INPUT}/bad_value.csv --hs-column hs --classes 0,1)
 workability_series_error(dt_not_a_multiple "--dt: the time step 1.5 h is not a whole multiple of the series' step 1 h" climate-from-series --input ${SERIES_INPUT}/tiny.csv --hs-column hs --classes 0,1 --dt 90min)
-workability_series_error(start_month_without_monthly_chains "--start-month needs monthly chains" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --start-month 3)
-workability_series_error(replay_without_series "--method replay needs the historical state series" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --method replay)
+workability_series_error(start_month_without_monthly_chains "climate.toml: field monthly_transition_matrices: start months need monthly chains" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --start-month 3)
+workability_series_error(replay_without_series "climate.toml: field state_series: replay needs the historical state series" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --method replay)
 workability_series_error(start_month_unknown "--start-month: expected a month 1..12" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --start-month 13)
 
 # A series manifest as --input; the folder is accepted by `climate` (two states, 0-1 m and 1+ m:
@@ -47,5 +47,5 @@ workability_series_error(start_month_unknown "--start-month: expected a month 1.
 add_test(NAME cli.climate_from_series_manifest_then_climate
          COMMAND sh -c "${SERIES_WK} -q climate-from-series --input ${SERIES_INPUT}/tiny.toml --classes 0,1 --out ${SERIES_OUT}/tiny && ${SERIES_WK} -q climate --climate ${SERIES_OUT}/tiny --out ${SERIES_OUT}/tiny_climate && cat ${SERIES_OUT}/tiny/states.csv ${SERIES_OUT}/tiny_climate/climate_characteristics.csv")
 set_tests_properties(cli.climate_from_series_manifest_then_climate PROPERTIES PASS_REGULAR_EXPRESSION
-  "state,hs_lower_m,hs_upper_m,frequency\n1,0,1,0\\.6666[0-9]*\n2,1,,0\\.3333[0-9]*\n")
+  "state,hs_lower_m,hs_upper_m,frequency,tz_s\n1,0,1,0\\.6666[0-9]*,[0-9.]+\n2,1,,0\\.3333[0-9]*,[0-9.]+\n")
 workability_series_error(manifest_unknown_key "bad.toml: .*unknown" climate-from-series --input ${SERIES_INPUT}/bad.toml --classes 0,1)

@@ -101,7 +101,11 @@ std::vector<SeaStateClass> read_states(const std::string& path, std::optional<Ei
       s.tz_lower_s = table.number(row, *c_tzlo);
       s.tz_upper_s = table.number(row, *c_tzhi);
     }
-    if (c_tz) s.tz_s = table.number(row, *c_tz);
+    if (c_tz) {
+      s.tz_s = table.number(row, *c_tz);
+      if (!(*s.tz_s > 0.0))
+        throw InputError(path, fmt::format("line {}, column tz_s", row.line), fmt::format("period {} s must be > 0", *s.tz_s));
+    }
     if (c_f) {
       const double v = table.number(row, *c_f);
       if (v < 0.0 || v > 1.0)
@@ -230,7 +234,7 @@ Climate read_climate(const std::string& folder) {
   if (!fs::exists(manifest)) throw InputError(manifest, "", "no climate manifest (a climate is a folder with climate.toml)");
   const auto toml = TomlTable::read_file(manifest);
   toml.check_keys({"name", "description", "source", "time_step_h", "states", "transition_matrix", "persistence", "scatter",
-                   "monthly_transition_matrices", "state_series"});
+                   "monthly_transition_matrices", "state_series", "series"});
   Climate c;
   c.folder = folder;
   c.name = toml.string("name");
@@ -301,6 +305,12 @@ Climate read_climate(const std::string& folder) {
     history->check_keys({"file"});
     c.state_series_file = history->resolve(history->string("file"));
     if (!fs::exists(c.state_series_file)) throw InputError(c.state_series_file, "", "state series file not found");
+  }
+  if (auto series = toml.optional_table("series")) {
+    series->check_keys({"file"});
+    c.series_file = series->resolve(series->string("file"));
+    if (!fs::exists(c.series_file)) throw InputError(c.series_file, "", "series file not found");
+    if (!c.chain) throw InputError(manifest, "field series", "a series climate needs its chain as well ([transition_matrix])");
   }
   if (auto scatter = toml.optional_table("scatter")) {
     scatter->check_keys({"file", "hs_labels"});

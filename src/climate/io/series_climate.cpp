@@ -1,5 +1,6 @@
 #include "climate/io/series_climate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -132,14 +133,56 @@ SeriesClimate build_series_climate(const TimeSeries& input, const SeriesClimateO
                         o.estimate.min_row_exits)
           : "Rothkopf's tri-diagonal chain from the counted frequencies and threshold crossings (method.md section 6)";
 
-  // states.csv
+  // states.csv, with each class's representative period: the conditional mean of the series'
+  // Tz in the class (Tp where the series has no Tz). A class the series never enters takes the
+  // mean steepness Hs / T^2 of the nearest class it does enter, at its own representative Hs.
   {
-    std::string text = "# Sea-state classes [m]; frequency: occupancy of the states in the data (climate steps with a successor)\n"
-                       "state,hs_lower_m,hs_upper_m,frequency\n";
-    for (std::size_t i = 0; i < n; ++i)
-      text += fmt::format("{},{},{},{:.15f}\n", i + 1, csv::format_number(o.class_limits_m[i]),
+    const bool have_tz = !series.tz_s.empty();
+    const Column& period = have_tz ? series.tz_s : series.tp_s;
+    std::vector<double> sum(n, 0.0), count(n, 0.0);
+    if (!period.empty())
+      for (std::size_t t = 0; t < series.size(); ++t)
+        if (series.hs_m[t] && period[t]) {
+          const auto k = static_cast<std::size_t>(state_of(o.class_limits_m, *series.hs_m[t]));
+          sum[k] += *period[t];
+          count[k] += 1.0;
+        }
+    auto representative_hs = [&](std::size_t i) {
+      return i + 1 < n ? 0.5 * (o.class_limits_m[i] + o.class_limits_m[i + 1])
+                       : o.class_limits_m[i] + 0.5 * (o.class_limits_m[i] - o.class_limits_m[i - 1]);
+    };
+    std::vector<double> tz(n, 0.0);
+    std::size_t filled = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (count[i] > 0.0) {
+        tz[i] = sum[i] / count[i];
+        continue;
+      }
+      std::size_t best = n;
+      for (std::size_t j = 0; j < n; ++j)
+        if (count[j] > 0.0 && (best == n || (j > i ? j - i : i - j) < (best > i ? best - i : i - best))) best = j;
+      if (best == n) break;
+      const double mean = sum[best] / count[best];
+      tz[i] = mean * std::sqrt(representative_hs(i) / representative_hs(best));
+      ++filled;
+    }
+    const bool with_tz = !period.empty() && std::any_of(count.begin(), count.end(), [](double c) { return c > 0.0; });
+    if (with_tz && !have_tz)
+      out.notes.push_back("states.csv: tz_s is the mean Tp of each class (the series has no Tz): a study that needs Tz reads "
+                          "it as given");
+    if (filled > 0)
+      out.notes.push_back(fmt::format("states.csv: {} classes never seen in the series take tz_s at the mean steepness "
+                                      "Hs / T^2 of the nearest class seen", filled));
+    std::string text = "# Sea-state classes [m]; frequency: occupancy of the states in the data (climate steps with a successor); "
+                       "tz_s: the class's mean period [s]\n";
+    text += with_tz ? "state,hs_lower_m,hs_upper_m,frequency,tz_s\n" : "state,hs_lower_m,hs_upper_m,frequency\n";
+    for (std::size_t i = 0; i < n; ++i) {
+      text += fmt::format("{},{},{},{:.15f}", i + 1, csv::format_number(o.class_limits_m[i]),
                           i + 1 < n ? csv::format_number(o.class_limits_m[i + 1]) : std::string(),
                           annual.frequency(static_cast<Eigen::Index>(i)));
+      if (with_tz) text += "," + csv::format_number(tz[i]);
+      text += '\n';
+    }
     out.files.emplace_back("states.csv", text);
   }
   out.files.emplace_back("transition_matrix.csv", transition_matrix_csv(annual.chain.transition, "all months: " + estimator_text));
@@ -211,6 +254,22 @@ SeriesClimate build_series_climate(const TimeSeries& input, const SeriesClimateO
         text += fmt::format("{},{}\n", format_utc(series.time_s(seg.first_slot + i)), seg.states[i] + 1);
     out.files.emplace_back("state_series.csv", text);
   }
+  // The series itself on the climate step, for jobs at a limit (counted with the limit among
+  // the class edges, docs/method.md "Job limits on series climates"); steps without Hs are gaps.
+  {
+    auto value = [](const Column& c, std::size_t t) {
+      return c.empty() || !c[t] ? std::string() : csv::format_number(*c[t]);
+    };
+    std::string text = fmt::format("# The series on the {:g} h climate step (units m, s, deg true coming from); steps "
+                                   "without Hs are gaps\ntime_utc,hs_m,tz_s,tp_s,direction_deg\n", dt);
+    text.reserve(text.size() + series.size() * 40);
+    for (std::size_t t = 0; t < series.size(); ++t) {
+      if (!series.hs_m[t]) continue;
+      text += fmt::format("{},{},{},{},{}\n", format_utc(series.time_s(t)), value(series.hs_m, t), value(series.tz_s, t),
+                          value(series.tp_s, t), value(series.direction_deg, t));
+    }
+    out.files.emplace_back("series.csv", text);
+  }
   {
     csv::Writer w({"first_time_utc", "missing_steps", "duration_h"});
     for (const auto& g : gaps.gaps) {
@@ -242,6 +301,7 @@ SeriesClimate build_series_climate(const TimeSeries& input, const SeriesClimateO
     if (o.monthly) text += "\n[monthly_transition_matrices]\nfile = \"monthly_transition_matrices.csv\"\n";
     if (tz && !scatter_file.empty()) text += "\n[scatter]\nfile = \"scatter.csv\"\nhs_labels = \"class-upper\"\n";
     text += "\n[state_series]\nfile = \"state_series.csv\"\n";
+    text += "\n[series]\nfile = \"series.csv\"\n";
     out.files.emplace_back("climate.toml", text);
   }
   return out;

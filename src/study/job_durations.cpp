@@ -1,0 +1,90 @@
+#include "study/job_durations.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "climate/io/climate_reader.hpp"
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+
+namespace workability::study {
+
+JobClimate read_job_climate(const std::string& folder, const std::string& study_file) {
+  JobClimate jc{climate::read_climate(folder), std::nullopt};
+  if (!jc.climate.chain)
+    throw InputError(study_file, "field job.climate", "climate " + folder + " has no chain (transition matrix or persistence)");
+  for (std::size_t s = 0; s < jc.climate.states.size(); ++s)
+    if (!jc.climate.states[s].tz_s)
+      throw InputError(folder + "/states.csv", fmt::format("state {}, column tz_s", s + 1),
+                       "the study needs a representative Tz per sea state to place the vessel's limit on the climate");
+  if (!jc.climate.series_file.empty()) {
+    jc.series = jobs::climate_series(jc.climate);
+    bool any = false;
+    for (const auto& v : jc.series->tz_s) any = any || v.has_value();
+    if (!any) throw InputError(jc.climate.series_file, "column tz_s", "the series has no Tz values: the vessel's limit depends on Tz");
+  }
+  return jc;
+}
+
+std::vector<double> job_limit_periods(const JobClimate& jc) {
+  std::vector<double> p = operability::job_limit_periods(jc.climate.states);
+  if (jc.series) {
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    for (std::size_t t = 0; t < jc.series->size(); ++t)
+      if (jc.series->tz_s[t] && jc.series->hs_m[t]) {
+        lo = std::min(lo, *jc.series->tz_s[t]);
+        hi = std::max(hi, *jc.series->tz_s[t]);
+      }
+    // Every step's Tz lies within the grid: 0.5 s apart from below the shortest to above the longest.
+    for (double t = std::floor(2.0 * lo) / 2.0; t < hi + 0.5; t += 0.5) p.push_back(std::max(t, 0.5));
+  }
+  std::sort(p.begin(), p.end());
+  p.erase(std::unique(p.begin(), p.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), p.end());
+  return p;
+}
+
+std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc, const operability::LimitTable& table,
+                                      const std::string& study_file, int threads) {
+  const climate::Climate& c = jc.climate;
+  const std::string source = c.folder + "/climate.toml";
+  jobs::JobRequest request;
+  request.methods = spec.methods;
+  request.start_months = spec.start_months;
+  request.simulation.realisations = spec.realisations;
+  request.simulation.seed = spec.seed;
+  request.simulation.threads = 1;  // the headings already run in parallel
+  request.threads = 1;
+  const Progress quiet{true};
+  std::vector<HeadingJob> out(table.heading_rad.size());
+  parallel_for(out.size(), threads, [&](std::size_t ih) {
+    HeadingJob hj;
+    hj.heading_rad = table.heading_rad[ih];
+    hj.limit = operability::job_limit_on_states(table, ih, c.states, c.folder + "/states.csv");
+    if (jc.series) {
+      const auto limits = operability::step_limits(table, ih, *jc.series, source);
+      jobs::SeriesWeatherOptions o;
+      o.monthly = !spec.start_months.empty();
+      o.source = c.series_file;
+      hj.weather = jobs::weather_from_series(*jc.series, limits.stop_hs_m, limits.resume_hs_m, o);
+    } else if (std::isfinite(hj.limit.stop_hs_m)) {
+      hj.weather = jobs::weather_at_limits(c, hj.limit.stop_hs_m, hj.limit.resume_hs_m);
+    } else {
+      hj.unlimited = true;
+      const std::size_t n = c.states.size();
+      hj.weather = jobs::weather_on_states(c, n, n, false);
+    }
+    bool replay = std::find(spec.methods.begin(), spec.methods.end(), jobs::JobMethod::replay) != spec.methods.end();
+    if (replay && !hj.weather.history)
+      throw InputError(source, "field series", "replay in a study needs a series climate ([series], written by climate-from-series)");
+    const jobs::JobModel job = jobs::job_on_weather(spec.model, hj.weather, study_file + ": field job.penalty");
+    hj.runs = jobs::run_job(job, hj.weather, request, quiet, source);
+    hj.weather.history.reset();
+    out[ih] = std::move(hj);
+  });
+  return out;
+}
+
+}  // namespace workability::study
