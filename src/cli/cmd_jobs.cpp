@@ -38,7 +38,8 @@ struct JobsOptions {
   std::string out;
 };
 
-workability::jobs::JobWeather weather_for(const JobsOptions& o, const workability::climate::Climate& c, bool replay) {
+workability::jobs::JobWeather weather_for(const JobsOptions& o, const workability::climate::Climate& c, bool replay,
+                                          bool seasonal) {
   using namespace workability;
   const int ways = (o.workable_states > 0 ? 1 : 0) + (o.limiting_hs ? 1 : 0) + (o.limits.empty() ? 0 : 1);
   if (ways != 1)
@@ -67,7 +68,7 @@ workability::jobs::JobWeather weather_for(const JobsOptions& o, const workabilit
     if (replay && c.series_file.empty())
       throw InputError(c.folder + "/climate.toml", "field series",
                        "replay at a limiting Hs needs the climate's Hs series ([series], written by climate-from-series)");
-    return jobs::weather_at_limits(c, h, h2);
+    return jobs::weather_at_limits(c, h, h2, seasonal);
   }
   if (!o.heading_deg) throw InputError("--heading-deg", "", "--limits needs the heading of the table to use (--heading-deg D)");
   if (c.series_file.empty())
@@ -83,7 +84,7 @@ workability::jobs::JobWeather weather_for(const JobsOptions& o, const workabilit
     throw InputError(c.series_file, "column tz_s", "the series has no Tz values: a Tz-dependent limit needs them");
   const auto limits = operability::step_limits(table, ih, series, o.limits);
   jobs::SeriesWeatherOptions so;
-  so.monthly = true;
+  so.monthly = seasonal;
   so.source = c.series_file;
   auto w = jobs::weather_from_series(series, limits.stop_hs_m, limits.resume_hs_m, so);
   w.description = fmt::format("{} with the limits of {} at heading {:g} deg, at each step's Tz; {}", c.name, o.limits,
@@ -108,7 +109,7 @@ void run_jobs(const JobsOptions& o, const workability::Progress& progress) {
   for (const auto m : request.methods) replay = replay || m == jobs::JobMethod::replay;
   if (!(o.job_hours > 0.0) || !std::isfinite(o.job_hours))
     throw InputError("--job-hours", "", fmt::format("must be > 0 hours, got {}", o.job_hours));
-  const jobs::JobWeather weather = weather_for(o, c, replay);
+  const jobs::JobWeather weather = weather_for(o, c, replay, !request.start_months.empty());
   jobs::JobModel job;
   job.work_h = o.job_hours;
   jobs::parse_penalty(o.penalty, "--penalty", job);

@@ -66,7 +66,7 @@ JobWeather weather_on_states(const climate::Climate& c, std::size_t stop_k, std:
   return w;
 }
 
-JobWeather weather_at_limits(const climate::Climate& c, double stop_hs, double resume_hs) {
+JobWeather weather_at_limits(const climate::Climate& c, double stop_hs, double resume_hs, bool seasonal) {
   if (!(stop_hs > 0.0) || !std::isfinite(stop_hs))
     throw std::invalid_argument(fmt::format("weather_at_limits: the stop limit must be > 0 m, got {}", stop_hs));
   if (!(resume_hs > 0.0) || resume_hs > stop_hs)
@@ -74,7 +74,7 @@ JobWeather weather_at_limits(const climate::Climate& c, double stop_hs, double r
   if (!c.series_file.empty()) {
     const auto series = climate_series(c);
     SeriesWeatherOptions o;
-    o.monthly = c.monthly.has_value();
+    o.monthly = seasonal;
     o.source = c.series_file;
     JobWeather w = weather_from_series(series, std::vector<double>(series.size(), stop_hs),
                                        std::vector<double>(series.size(), resume_hs), o);
@@ -88,7 +88,7 @@ JobWeather weather_at_limits(const climate::Climate& c, double stop_hs, double r
   JobWeather w;
   w.chain.time_step_h = chain.time_step_h;
   w.chain.transition = climate::refine_transition(chain.transition, c.states, limits, "all months", source, w.notes);
-  if (c.monthly) {
+  if (c.monthly && seasonal) {
     climate::MonthlyChains m;
     m.time_step_h = c.monthly->time_step_h;
     m.origin = c.monthly->origin + " (refined at the limits)";

@@ -41,8 +41,10 @@ struct JobWeather {
 
 /// Work continues while Hs < stop_hs_m and restarts only while Hs < resume_hs_m (<= stop_hs_m).
 /// A climate with its series ([series], written by climate-from-series) is counted from the
-/// series; otherwise its chain (and monthly chains) are refined at the limits.
-[[nodiscard]] JobWeather weather_at_limits(const climate::Climate& climate, double stop_hs_m, double resume_hs_m);
+/// series; otherwise its chain (and, with `seasonal`, its monthly chains) are refined at the
+/// limits. `seasonal`: also the monthly chains (for start months).
+[[nodiscard]] JobWeather weather_at_limits(const climate::Climate& climate, double stop_hs_m, double resume_hs_m,
+                                           bool seasonal = false);
 
 /// Classes of the utilisation u = Hs / stop limit; their lower edges [-]. 1 must be among them.
 struct SeriesWeatherOptions {

@@ -70,7 +70,7 @@ std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc,
       o.source = c.series_file;
       hj.weather = jobs::weather_from_series(*jc.series, limits.stop_hs_m, limits.resume_hs_m, o);
     } else if (std::isfinite(hj.limit.stop_hs_m)) {
-      hj.weather = jobs::weather_at_limits(c, hj.limit.stop_hs_m, hj.limit.resume_hs_m);
+      hj.weather = jobs::weather_at_limits(c, hj.limit.stop_hs_m, hj.limit.resume_hs_m, !spec.start_months.empty());
     } else {
       hj.unlimited = true;
       const std::size_t n = c.states.size();

@@ -72,3 +72,46 @@ add_test(NAME cli.study_strip_theory_against_the_panel_method
 set_tests_properties(cli.study_strip_theory_against_the_panel_method PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "dsv-80-strip,180,[0-9.]+,[^\n]*\n.*dsv-80-panel,90,[0-9.]+,[^\n]*\n1\n")
 workability_cli_error(missing_criteria "nowhere.toml: cannot open the criteria file" limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${BADC}/nowhere.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv)
+
+# Jobs at a limiting Hs (docs/method.md, "Job limits"): on a class edge the chain's own answer;
+# between edges, with a resume limit, by both methods.
+add_test(NAME cli.jobs_at_a_limit_on_a_class_edge_equals_the_states_answer
+         COMMAND sh -c "${WK} -q jobs --climate ${NS} --workable-states 2 --job-hours 240 --out ${CLI_OUT}/jobs_states2 && ${WK} -q jobs --climate ${NS} --limiting-hs 2 --job-hours 240 --out ${CLI_OUT}/jobs_limit2 && cat ${CLI_OUT}/jobs_states2/job_duration_summary.csv ${CLI_OUT}/jobs_limit2/job_duration_summary.csv")
+set_tests_properties(cli.jobs_at_a_limit_on_a_class_edge_equals_the_states_answer PROPERTIES PASS_REGULAR_EXPRESSION
+  "\nexact,432\\.360158[^\n]*\nmethod,[^\n]*\nexact,432\\.360158")
+add_test(NAME cli.jobs_between_class_edges_with_a_resume_limit
+         COMMAND sh -c "${WK} -q jobs --climate ${NS} --limiting-hs 1.63 --resume-limiting-hs 1.3 --job-hours 240 --penalty restart-delay:24 --method both --realisations 20000 --out ${CLI_OUT}/jobs_limit163 && cat ${CLI_OUT}/jobs_limit163/job_duration_summary.csv && grep -c 'refined at 1.63 m (stop) and 1.3 m (resume)' ${CLI_OUT}/jobs_limit163/notes.txt")
+set_tests_properties(cli.jobs_between_class_edges_with_a_resume_limit PROPERTIES PASS_REGULAR_EXPRESSION
+  "\nexact,[0-9.]+,[^\n]*\nmonte-carlo,[0-9.]+,[^\n]*\n1\n")
+
+# A hand-written series climate (1 h steps, two classes) and limit tables for the bad-input cases.
+file(MAKE_DIRECTORY ${BAD}/series ${BAD}/series_no_tz)
+foreach(folder series series_no_tz)
+  file(WRITE ${BAD}/${folder}/climate.toml "name='${folder}'\ntime_step_h=1\n[states]\nfile='s.csv'\n[transition_matrix]\nfile='m.csv'\n[series]\nfile='series.csv'\n")
+  file(WRITE ${BAD}/${folder}/s.csv "state,hs_lower_m,hs_upper_m,tz_s\n1,0,1,4\n2,1,,5\n")
+  file(WRITE ${BAD}/${folder}/m.csv "state,1,2\n1,0.8,0.2\n2,0.3,0.7\n")
+endforeach()
+file(WRITE ${BAD}/series/series.csv "time_utc,hs_m,tz_s,tp_s,direction_deg\n2000-01-01 00:00,0.5,4,,\n2000-01-01 01:00,1.5,5,,\n2000-01-01 02:00,0.7,4,,\n2000-01-01 03:00,0.4,4.5,,\n")
+file(WRITE ${BAD}/series_no_tz/series.csv "time_utc,hs_m,tz_s,tp_s,direction_deg\n2000-01-01 00:00,0.5,,,\n2000-01-01 01:00,1.5,,,\n")
+set(LIMITS_HEADER "heading_deg,tz_s,criterion,limiting_hs_m,resume_limiting_hs_m,status,governing_criterion\n")
+file(WRITE ${BAD}/limits.csv "${LIMITS_HEADER}180,3,all,1.2,1.1,ok,roll\n180,8,all,2,1.8,ok,roll\n")
+file(WRITE ${BAD}/narrow.csv "${LIMITS_HEADER}180,5,all,1.2,1.1,ok,roll\n180,6,all,2,1.8,ok,roll\n")
+add_test(NAME cli.jobs_per_step_limits_on_a_series_climate
+         COMMAND sh -c "${WK} -q jobs --climate ${BAD}/series --limits ${BAD}/limits.csv --heading-deg 180 --job-hours 2 --method exact+replay --out ${CLI_OUT}/jobs_series && cat ${CLI_OUT}/jobs_series/job_duration_summary.csv")
+set_tests_properties(cli.jobs_per_step_limits_on_a_series_climate PROPERTIES PASS_REGULAR_EXPRESSION
+  "start_month,method,[^\n]*\nall,exact,[0-9.]+,[^\n]*\nall,replay,[0-9.]+,")
+workability_cli_error(limiting_hs_zero "--limiting-hs: must be > 0 m, got 0" jobs --climate ${NS} --limiting-hs 0 --job-hours 240)
+workability_cli_error(resume_above_stop "--resume-limiting-hs: must be > 0 m and not above the stop limit 2 m, got 3" jobs --climate ${NS} --limiting-hs 2 --resume-limiting-hs 3 --job-hours 240)
+workability_cli_error(two_kinds_of_limit "--workable-states: give exactly one of" jobs --climate ${NS} --limiting-hs 2 --workable-states 2 --job-hours 240)
+workability_cli_error(limits_on_a_chain_climate "northsea-marin1986/climate.toml: field series: --limits .* needs a series climate" jobs --climate ${NS} --limits ${BAD}/limits.csv --heading-deg 180 --job-hours 240)
+workability_cli_error(limits_heading_missing "limits.csv: column heading_deg: no heading 90 deg in the table \\(it has 180\\)" jobs --climate ${BAD}/series --limits ${BAD}/limits.csv --heading-deg 90 --job-hours 2)
+workability_cli_error(series_without_tz "series.csv: column tz_s: the series has no Tz values" jobs --climate ${BAD}/series_no_tz --limits ${BAD}/limits.csv --heading-deg 180 --job-hours 2)
+workability_cli_error(limit_outside_the_tables_periods "narrow.csv: column tz_s: the series has Tz 4 s at 2000-01-01 00:00, outside the table's periods 5..6 s" jobs --climate ${BAD}/series --limits ${BAD}/narrow.csv --heading-deg 180 --job-hours 2)
+workability_cli_error(start_state_zero "--start-state: states are numbered from 1" jobs --climate ${NS} --workable-states 2 --start-state 0 --job-hours 240)
+workability_cli_error(start_state_at_a_limit "--start-state: goes with --workable-states" jobs --climate ${NS} --limiting-hs 2 --start-state 1 --job-hours 240)
+
+# Study [job] fields are typed when the study is read: a typo fails before any hydrodynamics.
+file(WRITE ${BADC}/job_method.toml "name='bad'\ncriteria='unit.toml'\nheadings_deg=[180]\n[[vessel]]\nname='v'\nfolder='${PROJECT_SOURCE_DIR}/vessels/dsv-80'\n[job]\nclimate='${NS}'\nhours=240\nmethod='fast'\n")
+file(WRITE ${BADC}/job_month.toml "name='bad'\ncriteria='unit.toml'\nheadings_deg=[180]\n[[vessel]]\nname='v'\nfolder='${PROJECT_SOURCE_DIR}/vessels/dsv-80'\n[job]\nclimate='${NS}'\nhours=240\nstart_month=[1, 13]\n")
+workability_cli_error(study_job_method "job_method.toml: field job.method: expected exact, monte-carlo, both, replay or exact\\+replay, got 'fast'" study ${BADC}/job_method.toml)
+workability_cli_error(study_job_start_month "job_month.toml: field job.start_month: expected a month 1..12" study ${BADC}/job_month.toml)

@@ -190,3 +190,43 @@ TEST(JobLimit, ExactAgreesWithMonteCarloOnTheRefinedChain) {
   EXPECT_NEAR(mc.mean_h, mean_h(exact), 3.0 * mc.standard_error_h);
   EXPECT_NEAR(quantile_h(mc.distribution, 0.9), quantile_h(exact, 0.9), 0.02 * quantile_h(exact, 0.9));
 }
+
+TEST(JobLimit, MonthlyChainsAreRefinedMonthByMonthAndLumpBackExactly) {
+  auto c = marin();
+  // Twelve different chains: MARIN's matrix made more persistent month by month.
+  climate::MonthlyChains m;
+  m.time_step_h = 2.0;
+  m.origin = "test";
+  const Eigen::Index n = c.chain->transition.rows();
+  for (int k = 0; k < 12; ++k) {
+    const double a = 0.03 * k;
+    m.transition[static_cast<std::size_t>(k)] = (1.0 - a) * c.chain->transition + a * Eigen::MatrixXd::Identity(n, n);
+  }
+  c.monthly = m;
+  const auto w = weather_at_limits(c, 1.7, 1.4, true);
+  ASSERT_TRUE(w.monthly);
+  const auto refined = climate::refined_states(c.states, {1.7, 1.4});
+  for (std::size_t k = 0; k < 12; ++k)
+    EXPECT_LT((lumped(w.monthly->transition[k], refined.original_state, n) - m.transition[k]).cwiseAbs().maxCoeff(), 1e-13) << k;
+  // On class edges the seasonal job is the unrefined one, start month by start month.
+  JobRequest request;
+  request.start_months = {1, 6, 11};
+  const Progress quiet{true};
+  const auto model = job_of(240.0, Penalty::restart_delay, 24.0);
+  const auto on_states = weather_on_states(c, 2, 1, false);
+  const auto at_edges = weather_at_limits(c, 2.0, 1.0, true);
+  const auto a = run_job(job_on_weather(model, on_states, "t"), on_states, request, quiet, "t");
+  const auto b = run_job(job_on_weather(model, at_edges, "t"), at_edges, request, quiet, "t");
+  ASSERT_EQ(a.size(), 3u);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].mean_h, b[i].mean_h) << i;
+  // Between the edges, every start month's job lies between the bracketing edges' jobs.
+  const auto lower = weather_on_states(c, 1, 1, false), upper = weather_on_states(c, 2, 2, false);
+  const auto mid = weather_at_limits(c, 1.5, 1.5, true);
+  const auto rl = run_job(job_on_weather(model, lower, "t"), lower, request, quiet, "t");
+  const auto ru = run_job(job_on_weather(model, upper, "t"), upper, request, quiet, "t");
+  const auto rm = run_job(job_on_weather(model, mid, "t"), mid, request, quiet, "t");
+  for (std::size_t i = 0; i < rm.size(); ++i) {
+    EXPECT_LT(rm[i].mean_h, rl[i].mean_h) << i;
+    EXPECT_GT(rm[i].mean_h, ru[i].mean_h) << i;
+  }
+}

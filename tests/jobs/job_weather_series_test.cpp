@@ -62,7 +62,7 @@ TEST(SeriesJobs, ChangingTheClimatesHsClassesDoesNotChangeAReplayOrTheChain) {
   request.methods = {JobMethod::exact, JobMethod::replay};
   request.start_months = {1, 7};
   const Progress quiet{true};
-  const auto wa = weather_at_limits(a, 1.6, 1.3), wb = weather_at_limits(b, 1.6, 1.3);
+  const auto wa = weather_at_limits(a, 1.6, 1.3, true), wb = weather_at_limits(b, 1.6, 1.3, true);
   const auto ja = job_on_weather(job_of(240.0), wa, "t"), jb = job_on_weather(job_of(240.0), wb, "t");
   const auto ra = run_job(ja, wa, request, quiet, "a"), rb = run_job(jb, wb, request, quiet, "b");
   ASSERT_EQ(ra.size(), 4u);
