@@ -6,6 +6,10 @@
 //    each step's period, the utilisation classes, the counted chain and its replay states).
 //    Target: under 50 ms.
 // Needs ../shared/data (skipped with a message otherwise).
+// Measured on 2 cores (docs/validation/job_limit_marin.md names the commit): the study's job
+// part 0.41 s with no penalty (963 steps per run) and 8.8 s with a 24 h restart delay (1691
+// steps per run, 13 delay levels per step of progress: the exact engine's state space is 13
+// times larger); the ERA5 per-step evaluation 5.6 ms.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -94,13 +98,20 @@ void BM_StudyJobPart_3Vessels8Headings12Months(benchmark::State& state) {
   }
   for (unsigned m = 1; m <= 12; ++m) spec.start_months.push_back(m);
   std::vector<operability::LimitTable> vessels{synthetic_table(1.5, 8), synthetic_table(1.9, 8), synthetic_table(2.4, 8)};
+  double steps = 0.0, runs = 0.0;
   for (auto _ : state) {
     double sum = 0.0;
+    steps = runs = 0.0;
     for (const auto& t : vessels)
       for (const auto& hj : study::job_durations(spec, jc, t, "bench"))
-        for (const auto& r : hj.runs) sum += r.mean_h;
+        for (const auto& r : hj.runs) {
+          sum += r.mean_h;
+          steps += static_cast<double>(r.distribution.pmf.size());
+          runs += 1.0;
+        }
     benchmark::DoNotOptimize(sum);
   }
+  state.counters["steps_per_run"] = steps / runs;
   state.counters["rows"] = 3 * 8 * 12;
   state.SetLabel(state.range(0) == 1 ? "restart-delay:24" : "no penalty");
 }

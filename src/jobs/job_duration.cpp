@@ -163,7 +163,11 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
   Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(R, 2 * S), after(R, 2 * S);
   std::vector<bool> after_used(static_cast<std::size_t>(2 * S), false);
   std::vector<SparseMatrix> sparse;
-  for (const auto& m : process.matrices) sparse.emplace_back(m);
+  std::vector<bool> dense;
+  for (const auto& m : process.matrices) {
+    sparse.emplace_back(m);
+    dense.push_back(2 * sparse.back().value.size() > static_cast<std::size_t>(m.size()));  // over half the entries non-zero
+  }
   for (int s = 0; s < S; ++s) mass(0, s) = start_probability(s);  // r = 0, work off
   double interruptions = 0.0, waiting_steps = 0.0, penalty_steps = 0.0;
   for (std::size_t t = 0; t < options.max_steps; ++t) {
@@ -197,13 +201,21 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
     // 2. The sea state moves on: mass(r, on, j) = sum_i after(r, on, i) P(i, j), over the
     //    non-zero entries of P only and skipping empty columns (with work on, only the
     //    workable states' columns hold mass after step 1).
-    const SparseMatrix& p = sparse[process.schedule[(process.offset + t) % process.schedule.size()]];
-    mass.setZero();
-    for (int col = 0; col < 2 * S; ++col) {
-      if (!after_used[static_cast<std::size_t>(col)]) continue;
-      const int half = col / S * S, i = col % S;
-      for (std::size_t e = p.begin[static_cast<std::size_t>(i)]; e < p.begin[static_cast<std::size_t>(i) + 1]; ++e)
-        mass.col(half + p.target[e]) += p.value[e] * after.col(col);
+    const std::size_t m = process.schedule[(process.offset + t) % process.schedule.size()];
+    if (dense[m]) {
+      // A dense chain (counted from a series): one matrix product per half reads and writes each
+      // column once, instead of one pass per non-zero entry.
+      mass.leftCols(S).noalias() = after.leftCols(S) * process.matrices[m];
+      mass.rightCols(S).noalias() = after.rightCols(S) * process.matrices[m];
+    } else {
+      const SparseMatrix& p = sparse[m];
+      mass.setZero();
+      for (int col = 0; col < 2 * S; ++col) {
+        if (!after_used[static_cast<std::size_t>(col)]) continue;
+        const int half = col / S * S, i = col % S;
+        for (std::size_t e = p.begin[static_cast<std::size_t>(i)]; e < p.begin[static_cast<std::size_t>(i) + 1]; ++e)
+          mass.col(half + p.target[e]) += p.value[e] * after.col(col);
+      }
     }
     const double remaining = mass.sum();
     if (remaining < options.tail_tolerance || t + 1 == options.max_steps) {

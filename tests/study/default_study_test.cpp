@@ -5,6 +5,10 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "climate/io/series_climate.hpp"
+#include "climate/io/series_reader.hpp"
 #include "study/run_study.hpp"
 #include "test_support.hpp"
 
@@ -41,4 +45,53 @@ TEST(DefaultStudy, JobDurationsFollowEachVesselsOwnLimit) {
     }
   // The three vessels' limits differ (moonpool and motions govern differently per heading).
   EXPECT_GT(distinct_pairs, 0u);
+}
+
+// A study on a series climate: every step's limit at its own Tz, start months, exact and replay.
+TEST(SeriesStudy, JobsOnANora3SeriesClimateByStartMonthExactAndReplay) {
+  const char* nora3 = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000101_20001231.csv";
+  WORKABILITY_REQUIRE_SHARED(nora3);
+  using namespace workability::climate::series;
+  SeriesReadOptions read;
+  read.columns.hs = "hs";
+  read.columns.tz = "tm2";
+  const TimeSeries s = read_csv_series((test::shared_data() / nora3).string(), read);
+  SeriesClimateOptions o;
+  o.name = "nora3-2h";
+  o.class_limits_m = {0.0, 1.0, 2.0, 3.0};
+  o.monthly = true;
+  o.time_step_s = 7200;
+  const auto built = build_series_climate(s, o);
+  const auto dir = test::temporary_folder("series_study");
+  for (const auto& [file, text] : built.files) test::write_file(dir / "climate" / file, text);
+  const auto study_file = test::write_file(
+      dir / "study.toml",
+      fmt::format("name = 'series'\ncriteria = '{0}/criteria/marin-dsv.toml'\nheadings_deg = [180, 90]\n"
+                  "[[vessel]]\nname = 'dsv-110'\nfolder = '{0}/vessels/dsv-110'\n"
+                  "[job]\nclimate = 'climate'\nhours = 120\nmethod = 'exact+replay'\nstart_month = [1, 7]\n",
+                  test::source_dir().string()));
+  const auto spec = study::read_study(study_file.string());
+  const auto result = study::run_study(spec, Progress{true});
+  ASSERT_EQ(result.vessels.size(), 1u);
+  const auto& v = result.vessels.front();
+  ASSERT_EQ(v.jobs.size(), 2u);
+  for (const auto& hj : v.jobs) {
+    ASSERT_EQ(hj.runs.size(), 4u);  // 2 start months x (exact, replay)
+    EXPECT_EQ(hj.runs[0].start_month, 1u);
+    EXPECT_EQ(hj.runs[1].method, jobs::JobMethod::replay);
+    EXPECT_EQ(hj.runs[3].start_month, 7u);
+    // The summer job is shorter than the winter job, by both methods.
+    EXPECT_LT(hj.runs[2].mean_h, hj.runs[0].mean_h);
+    EXPECT_LT(hj.runs[3].mean_h, hj.runs[1].mean_h);
+    EXPECT_GT(hj.weather.workable_fraction, 0.0);
+    EXPECT_LT(hj.weather.workable_fraction, 1.0);
+  }
+  // The heading whose limit meets the climate's Tz(Hs) relation higher has more workable steps
+  // and the shorter job (the moonpool governs in head seas at these short periods).
+  const auto& a = v.jobs[0];
+  const auto& b = v.jobs[1];
+  ASSERT_NE(a.limit.stop_hs_m, b.limit.stop_hs_m);
+  const bool a_higher = a.limit.stop_hs_m > b.limit.stop_hs_m;
+  EXPECT_EQ(a.weather.workable_fraction > b.weather.workable_fraction, a_higher);
+  EXPECT_EQ(a.runs[0].mean_h < b.runs[0].mean_h, a_higher);
 }
