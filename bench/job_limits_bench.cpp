@@ -6,7 +6,7 @@
 //    each step's period, the utilisation classes, the counted chain and its replay states).
 //    Target: under 50 ms.
 // Needs ../shared/data (skipped with a message otherwise).
-// Measured on 2 cores (docs/validation/job_limit_marin.md names the commit): the study's job
+// Measured on 2 cores: the study's job
 // part 0.41 s with no penalty (963 steps per run) and 8.8 s with a 24 h restart delay (1691
 // steps per run, 13 delay levels per step of progress: the exact engine's state space is 13
 // times larger); the ERA5 per-step evaluation 5.6 ms.

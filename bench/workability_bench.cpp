@@ -27,10 +27,10 @@ void LimitingHs_Dsv80_8Headings_Iacs(benchmark::State& state) {
   strip.omega_rad_s = study::study_frequencies();
   strip.heading_rad = headings;
   const auto raos = response::solve_raos(hydro::strip_theory_database(vessel, strip));
-  auto set = criteria::read_criteria(root + "/criteria/marin-dsv.toml");
+  auto set = operability::read_criteria(root + "/criteria/marin-dsv.toml");
   std::vector<std::pair<std::string, Eigen::Vector3d>> points;
   for (const auto& p : vessel.points) points.emplace_back(p.name, Eigen::Vector3d(p.x_m, p.y_m, p.z_m));
-  criteria::resolve_points(set, points);
+  operability::resolve_points(set, points);
   const auto climate = climate::read_climate(root + "/climates/northatlantic-iacs-rec34");
   for (auto _ : state)
     benchmark::DoNotOptimize(operability::limiting_hs(raos, set, headings, climate.scatter->tz_centre_s, {}));
@@ -55,12 +55,12 @@ void LimitingHs_Dsv80Tank_8Headings_Iacs_StochasticRoll(benchmark::State& state)
   spec.name = "dsv-80-tank";
   spec.path = root + "/vessels/dsv-80-tank";
   const auto climate = climate::read_climate(root + "/climates/northatlantic-iacs-rec34");
-  auto base_set = criteria::read_criteria(root + "/criteria/marin-dsv-motions.toml");
+  auto base_set = operability::read_criteria(root + "/criteria/marin-dsv-motions.toml");
   for (auto _ : state) {
     state.PauseTiming();
     const auto responses = study::vessel_responses(spec, headings, false);
     auto set = base_set;
-    criteria::resolve_points(set, responses.points);
+    operability::resolve_points(set, responses.points);
     state.ResumeTiming();
     benchmark::DoNotOptimize(operability::limiting_hs(responses.raos, set, headings, climate.scatter->tz_centre_s, {}, {},
                                                       responses.sea_state_raos));

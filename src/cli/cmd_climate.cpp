@@ -1,5 +1,5 @@
 // workability climate --climate DIR --out OUT
-// Climate characteristics for every threshold, exactly from the chain (issue 2, section 2):
+// Climate characteristics for every threshold, exactly from the chain:
 //   OUT/climate_characteristics.csv   one row per threshold state k (states 1..k workable)
 //   OUT/workable_period_distribution.csv   P(workable period = duration) per threshold
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 // workability climate-from-series --input FILE [--format ndbc|csv] [column options] --classes ...
 //     [--dt 2h] [--resample block-mean|block-start] [--chain full|rothkopf] [--monthly] --out DIR
-// A climate folder from a metocean time series (issue 6; docs/formats/time_series.md): the
+// A climate folder from a metocean time series (docs/formats/time_series.md): the
 // folder is accepted by `workability climate` and `workability jobs` (also --start-month and
 // --method replay when written with --monthly).
 #include <filesystem>

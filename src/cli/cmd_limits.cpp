@@ -1,6 +1,6 @@
 // workability limits (--raos FILE | --vessel DIR) --criteria FILE --scatter FILE [...] --out OUT
 // Limiting Hs and workability on a scatter diagram, without a climate chain or a job
-// (issue 3, section 5): OUT/limiting_hs.csv and OUT/workability.csv.
+//: OUT/limiting_hs.csv and OUT/workability.csv.
 #include <cmath>
 #include <numbers>
 
@@ -33,7 +33,7 @@ void run(const LimitsOptions& o, const workability::Progress& progress) {
   vs.points_from = o.points_from;
   std::vector<double> headings;
   for (double h : o.headings_deg) headings.push_back(h * std::numbers::pi / 180.0);
-  auto set = criteria::read_criteria(o.criteria);
+  auto set = operability::read_criteria(o.criteria);
   std::vector<std::string> notes;
   const auto scatter = climate::read_scatter(o.scatter, o.hs_labels, notes);
   operability::LimitOptions lo;
@@ -41,7 +41,7 @@ void run(const LimitsOptions& o, const workability::Progress& progress) {
   lo.gamma = o.gamma;
   progress.say("limits: vessel responses ...");
   const auto responses = study::vessel_responses(vs, headings, false);
-  criteria::resolve_points(set, responses.points);
+  operability::resolve_points(set, responses.points);
   progress.say("limits: limiting Hs ...");
   const auto table = operability::limiting_hs(responses.raos, set, headings, scatter.tz_centre_s, lo, responses.moonpool,
                                               responses.sea_state_raos);
@@ -63,7 +63,7 @@ const bool registered = workability::cli::register_command(
     [](CLI::App& sub, const workability::cli::GlobalOptions& globals) -> std::function<void()> {
       auto o = std::make_shared<LimitsOptions>();
       sub.add_option("--raos", o->raos, "RAO file (docs/formats/raos.md)");
-      sub.add_option("--vessel", o->vessel, "Vessel folder (strip theory)");
+      sub.add_option("--vessel", o->vessel, "Vessel folder (its hydrodynamics: strip theory or the panel method)");
       sub.add_option("--points-from", o->points_from, "Vessel folder whose named points the criteria use (with --raos)");
       sub.add_option("--criteria", o->criteria, "Criteria file (criteria/*.toml)")->required();
       sub.add_option("--scatter", o->scatter, "Scatter diagram CSV (docs/formats/climate.md)")->required();

@@ -1,6 +1,6 @@
 // workability moonpool --vessel DIR --heading-deg H[,H...] --amplitude-m A[,A...]
 //                      [--periods P,P,... | --periods FROM:STEP:TO] [--threads N] --out OUT
-// Amplitude-dependent moonpool relative-motion response functions (issue 7):
+// Amplitude-dependent moonpool relative-motion response functions:
 //   OUT/moonpool_response.csv  period_s, omega_rad_s, heading_deg, amplitude_m,
 //                              relative_motion_rao_m_per_m, phase_deg, ... (docs/formats/moonpool.md)
 //   OUT/notes.txt              piston-mode period, where the ship motions came from, fallbacks

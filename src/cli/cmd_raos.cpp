@@ -1,5 +1,5 @@
 // workability raos (--wamit PREFIX | --capytaine FILE.nc) [--headings DEG,...] --out OUT
-// Motion RAOs from a hydrodynamic database (issue 4, section 2):
+// Motion RAOs from a hydrodynamic database:
 //   OUT/raos.csv   period_s, omega_rad_s, heading_deg, dof, amplitude, phase_deg
 //                  (docs/formats/raos.md), on the database's own frequencies and directions,
 //                  or on --headings (interpolated linearly, never extrapolated).

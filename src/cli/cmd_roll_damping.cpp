@@ -1,6 +1,6 @@
 // workability roll-damping --vessel DIR --roll-amplitude-deg A (--omega-rad-s W | --period-s T)
 //                          [--method ikeda|simplified-ikeda] --out OUT
-// Roll damping by components at one amplitude and frequency (issue 5, section 1):
+// Roll damping by components at one amplitude and frequency:
 //   OUT/roll_damping.csv  component, b44_N_m_s (equivalent linear at A and W), b44_hat
 //                         (B44 / (rho V B^2) sqrt(B / (2 g))), b1_N_m_s, b2_N_m_s2 (the linear
 //                         and quadratic parts); the rows end with "total".

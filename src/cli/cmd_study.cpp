@@ -1,5 +1,5 @@
 // workability study FILE.toml [--out OUT]
-// The whole chain of a study (issue 3, section 5; docs/formats/study.md).
+// The whole chain of a study (docs/formats/study.md).
 #include <chrono>
 
 #include <fmt/format.h>

@@ -1,5 +1,5 @@
 // workability: the executable. Thin: it parses the command line, runs one command, and turns
-// bad input into one line on stderr with exit status 2 (architecture.md, "Errors").
+// bad input into one line on stderr with exit status 2 (docs/architecture.md, "Errors").
 #include <algorithm>
 #include <cstdio>
 #include <exception>

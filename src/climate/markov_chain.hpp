@@ -1,9 +1,9 @@
 // Sea-state processes: discrete sea states 1..n (stored 0-based), ordered by severity, on an
-// explicit time step, moving by a Markov chain (method.md section 6).
+// explicit time step, moving by a Markov chain (docs/method.md section 6).
 //
 // A SeaStateProcess is a set of transition matrices and a schedule saying which matrix moves
 // the state from step t to step t + 1. A stationary climate has one matrix; a seasonal climate
-// has one per calendar month (issue 6) and a schedule over the year. The job engine only ever
+// has one per calendar month and a schedule over the year. The job engine only ever
 // asks "which matrix at step t", so both kinds run through the same code.
 #pragma once
 
@@ -43,7 +43,7 @@ struct SeaStateProcess {
 [[nodiscard]] SeaStateProcess stationary_process(const MarkovChain& chain);
 
 /// Checks that a matrix is square and row-stochastic within `tolerance` (default 0.002, the
-/// contract of issue 2) with entries in [0, 1]; throws InputError naming `source` and the row.
+/// tolerance docs/formats/climate.md states) with entries in [0, 1]; throws InputError naming `source` and the row.
 /// Returns the matrix with each row rescaled to sum to exactly one, and appends to `notes` a
 /// line for every row that needed rescaling (nothing is changed silently).
 [[nodiscard]] Eigen::MatrixXd checked_row_stochastic(const Eigen::MatrixXd& p, const std::string& source,

@@ -1,6 +1,6 @@
 // Rothkopf's tri-diagonal transition matrix from frequencies of occurrence and persistence,
 // and the inverse: a chain's frequencies, numbers and mean durations of workable and downtime
-// periods per threshold (method.md section 6; Dallinga & Aalbers 1986, Appendix I).
+// periods per threshold (docs/method.md section 6; Dallinga & Aalbers 1986, Appendix I).
 //
 // Thresholds: "limit i" (1-based, i = 2..n) means states 1..i-1 are workable. Here they are
 // indexed by the last workable state k = i - 1 = 1..n-1, as the command line's

@@ -1,6 +1,6 @@
 // The one error type for bad input (files, fields, options).
 // It carries where the problem is (file, and a line, row or field inside it) and what was
-// expected; `main` prints what() as one line and exits with status 2 (architecture.md,
+// expected; `main` prints what() as one line and exits with status 2 (docs/architecture.md,
 // "Errors"). Numerical outcomes such as "did not converge" are not errors: they are
 // reported as a Termination value by the stage that computes them.
 #pragma once

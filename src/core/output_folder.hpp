@@ -1,6 +1,6 @@
 // All-or-nothing output: a command stages every file it will write, and commits them at the
 // end. Each file is written under a temporary name in the folder and renamed into place, so a
-// failing run leaves no partial file behind (architecture.md, "Errors").
+// failing run leaves no partial file behind (docs/architecture.md, "Errors").
 #pragma once
 
 #include <string>

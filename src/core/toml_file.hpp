@@ -1,6 +1,6 @@
 // TOML manifests (climates, criteria, studies, vessels) read through one small type that
 // names the file and the dotted field in every message, and rejects unknown keys with the
-// list of accepted ones (style.md, Capytaine: "unknown config keys are errors").
+// list of accepted ones (a misspelt key would otherwise be ignored silently).
 // toml11 stays behind this header.
 #pragma once
 

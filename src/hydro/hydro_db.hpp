@@ -1,8 +1,8 @@
 // HydroDB: the one internal form of a vessel's linear hydrodynamics, whatever produced it
-// (WAMIT, Capytaine, the project's strip theory). Readers convert into it; nothing downstream
-// knows where the data came from (style.md, Capytaine).
+// (WAMIT, Capytaine, the project's strip theory or panel method). Readers convert into it;
+// nothing downstream depends on where the data came from, which the database still records.
 //
-// Conventions (architecture.md, docs/conventions.md):
+// Conventions (docs/conventions.md):
 //  - SI: kg, m, s, rad, N. Rotational entries in kg m^2, N m, and so on.
 //  - DOF order surge, sway, heave, roll, pitch, yaw; body axes x forward, y to port, z up,
 //    origin and moments about `reference_point_m`.

@@ -3,7 +3,7 @@
 // hydro::read_vessel (hydro/io/vessel_reader.hpp, format in docs/formats/vessel.md); the
 // numerical code (hydro/strip/strip_theory.hpp) takes this value, never a file name.
 //
-// Body frame (architecture.md): origin on the centre line, at midship (station 10, half-way
+// Body frame (docs/conventions.md): origin on the centre line, at midship (station 10, half-way
 // between the perpendiculars) and on the design waterline; x forward, y to port, z up.
 // Stations: 0 at the aft perpendicular, 20 at the forward one, x = (station - 10) / 20 * Lpp.
 #pragma once

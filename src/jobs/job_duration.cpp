@@ -1,15 +1,14 @@
 #include "jobs/job_duration.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "climate/sea_state_paths.hpp"
+#include "core/parallel.hpp"
 #include "core/random_streams.hpp"
 #include "jobs/job_rules.hpp"
 
@@ -290,7 +289,7 @@ void simulate_range_stepwise(const detail::RuleTable& rules, const climate::SeaS
 }
 
 // Stationary processes: sojourn by sojourn. The time spent in a state is geometric,
-// P(stay > g more steps) = P(s|s)^g (method.md section 6), so it is drawn at once by
+// P(stay > g more steps) = P(s|s)^g (docs/method.md section 6), so it is drawn at once by
 // inversion, and the next state from the off-diagonal part of the row. Within a sojourn the
 // sea state is constant, so waiting (phase unchanged) and plain progress (one step of work
 // per step) are advanced in one jump; every other step (interruptions, penalties, restarts)
@@ -386,37 +385,20 @@ SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& p
   const auto samplers = climate::make_samplers(process);
   const bool seasonal = process.schedule.size() > 1;
   const SojournSampler sojourns(process.matrices.front());
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), options.realisations));
-
-  // Realisations are handed out in blocks; each uses its own stream (seed, k) and the sums
-  // are integers, so the result is the same for any number of threads.
+  // Realisations are handed out in blocks; each uses its own stream (seed, k), each block its
+  // own accumulator, and the sums are integers merged in block order, so the result is the
+  // same for any number of threads.
   constexpr std::size_t block = 2048;
-  std::atomic<std::size_t> next_block{0};
-  std::vector<Accumulator> partial(static_cast<std::size_t>(threads));
-  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(threads));
-  auto worker = [&](int id) {
-    try {
-      while (true) {
-        const std::size_t first = next_block.fetch_add(block);
-        if (first >= options.realisations) break;
-        const std::size_t last = std::min(first + block, options.realisations);
-        auto& acc = partial[static_cast<std::size_t>(id)];
-        if (seasonal)
-          simulate_range_stepwise(rules, process, samplers, start_probability, options, first, last, acc);
-        else
-          simulate_range_sojourns(rules, sojourns, start_probability, options, first, last, acc);
-      }
-    } catch (...) {
-      failures[static_cast<std::size_t>(id)] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker, i);
-  worker(0);
-  for (auto& th : pool) th.join();
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
+  const std::size_t blocks = (options.realisations + block - 1) / block;
+  const int threads = thread_count(options.threads, blocks);
+  std::vector<Accumulator> partial(blocks);
+  parallel_for(blocks, threads, [&](std::size_t b) {
+    const std::size_t first = b * block, last = std::min(first + block, options.realisations);
+    if (seasonal)
+      simulate_range_stepwise(rules, process, samplers, start_probability, options, first, last, partial[b]);
+    else
+      simulate_range_sojourns(rules, sojourns, start_probability, options, first, last, partial[b]);
+  });
   Accumulator total;
   for (const auto& p : partial) total.merge(p);
 

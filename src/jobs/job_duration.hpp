@@ -33,7 +33,7 @@ struct DurationDistribution {
 [[nodiscard]] double duration_at(const DurationDistribution& d, std::size_t k);  ///< k-th grid time [h], 1-based
 [[nodiscard]] double mean_h(const DurationDistribution& d);
 [[nodiscard]] double std_h(const DurationDistribution& d);
-/// Smallest grid time t with P(D <= t) >= p, 0 < p < 1 (the quantile definition of style.md).
+/// Smallest grid time t with P(D <= t) >= p, 0 < p < 1 (docs/formats/jobs.md, "Outputs").
 [[nodiscard]] double quantile_h(const DurationDistribution& d, double p);
 
 struct ExactOptions {

@@ -1,4 +1,4 @@
-// Job-duration models for weather-restricted work (method.md section 7; docs/formats/jobs.md).
+// Job-duration models for weather-restricted work (docs/method.md section 7; docs/formats/jobs.md).
 //
 // A job needs work_h hours of work. Time runs in steps of the climate's dt; in each step the
 // sea state is known for the whole step. Conventions (docs/formats/jobs.md, "Step convention"):

@@ -1,11 +1,10 @@
 #include "jobs/replay.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 
+#include "core/parallel.hpp"
 #include "jobs/job_rules.hpp"
 
 namespace workability::jobs {
@@ -67,23 +66,12 @@ ReplayResult replay(const JobModel& job, const climate::series::StateSeries& sta
       starts.emplace_back(static_cast<std::uint32_t>(g), static_cast<std::uint32_t>(i));
   std::vector<StartOutcome> outcome(starts.size());
 
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::max(1, std::min(threads, static_cast<int>(starts.size() / 256 + 1)));
   constexpr std::size_t block = 512;
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    while (true) {
-      const std::size_t first = next.fetch_add(block);
-      if (first >= starts.size()) return;
-      const std::size_t last = std::min(first + block, starts.size());
-      for (std::size_t k = first; k < last; ++k)
-        outcome[k] = run_from(rules, states.segments[starts[k].first].states, starts[k].second);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  parallel_for((starts.size() + block - 1) / block, options.threads, [&](std::size_t b) {
+    const std::size_t last = std::min((b + 1) * block, starts.size());
+    for (std::size_t k = b * block; k < last; ++k)
+      outcome[k] = run_from(rules, states.segments[starts[k].first].states, starts[k].second);
+  });
 
   ReplayResult r;
   struct Sums {

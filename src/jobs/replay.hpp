@@ -1,6 +1,6 @@
 // Replay: the job model run on the historical sea-state series itself, from every start slot,
-// giving the empirical job-duration distribution to set beside the Markov results (issue 6;
-// docs/formats/jobs.md, "Replay").
+// giving the empirical job-duration distribution to set beside the Markov results
+// (docs/formats/jobs.md, "Start month and replay").
 //
 // The rules are those of duration_on_path() (job_model.hpp), compiled into the rule table the
 // exact and Monte Carlo engines share; a test holds replay to duration_on_path start by start.

@@ -1,4 +1,4 @@
-// Motions at a point of the vessel from its six rigid-body RAOs (method.md section 2).
+// Motions at a point of the vessel from its six rigid-body RAOs (docs/method.md section 2).
 //
 // Small angles: the displacement of a point at r (body frame, relative to the RAO reference
 // point) is s = xi + theta x r, i.e.

@@ -45,7 +45,7 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
                                          "different climates (possibly different sites), so the two columns need not agree",
                                          result.scatter_climate->name, result.job_climate->climate.name));
   }
-  const criteria::CriteriaSet base_criteria = criteria::read_criteria(spec.criteria_file);
+  const operability::CriteriaSet base_criteria = operability::read_criteria(spec.criteria_file);
   const bool spread = spec.limits.spreading.kind != waves::SpreadingKind::long_crested;
 
   for (const auto& vs : spec.vessels) {
@@ -55,8 +55,8 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
     VesselResult vr;
     vr.name = vs.name;
     vr.notes = responses.notes;
-    criteria::CriteriaSet set = base_criteria;
-    criteria::resolve_points(set, responses.points);
+    operability::CriteriaSet set = base_criteria;
+    operability::resolve_points(set, responses.points);
     const auto& nonlinear = responses.moonpool;  // sea-state-dependent responses outside the RAOs
 
     if (result.scatter_climate) {

@@ -1,7 +1,7 @@
-// Runs a study through the whole chain (issue 3, section 5):
+// Runs a study through the whole chain:
 //   vessel responses -> limiting Hs per heading and scatter period -> workability % on the
-//   scatter diagram -> which chain states are workable per heading (stop and resume limits)
-//   -> job-duration distributions per heading.
+//   scatter diagram -> the job limits per heading on the job climate (stop and resume) ->
+//   job-duration distributions per heading (study/job_durations.hpp).
 #pragma once
 
 #include <optional>

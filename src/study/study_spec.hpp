@@ -1,5 +1,5 @@
 // A study: vessels, criteria, headings, climates and a job, run through the whole chain
-// (issue 3, section 5). Read from reports/<name>.toml (docs/formats/study.md).
+// Read from reports/<name>.toml (docs/formats/study.md).
 #pragma once
 
 
@@ -17,7 +17,7 @@ namespace workability::study {
 
 /// Where a vessel's responses come from.
 enum class VesselSource {
-  vessel_folder,  ///< vessels/<name>/: strip theory + equations of motion (+ devices)
+  vessel_folder,  ///< vessels/<name>/: its hydrodynamics (strip theory or the panel method) + equations of motion (+ devices)
   raos_csv,       ///< a RAO file in the project's CSV format
   wamit,          ///< a WAMIT run (prefix: .1 .3 .hst .frc) solved with our equations of motion
 };

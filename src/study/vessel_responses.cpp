@@ -133,8 +133,8 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
         response::moonpool::compute_moonpool_response(*mp, vessel.lpp_m, out.raos, mo));
     out.notes.push_back(fmt::format("{}: moonpool water column in the time domain at amplitudes {} m; piston period {:.2f} s",
                                     spec.name, fmt::join(mo.amplitudes_m, ", "), response->piston_natural_period_s));
-    out.moonpool = [response](const criteria::Criterion& c, double heading, const waves::Spectrum& s) -> std::optional<double> {
-      if (c.response != criteria::Response::moonpool_relative_motion) return std::nullopt;
+    out.moonpool = [response](const operability::Criterion& c, double heading, const waves::Spectrum& s) -> std::optional<double> {
+      if (c.response != operability::Response::moonpool_relative_motion) return std::nullopt;
       std::size_t ib = response->heading_rad.size();
       for (std::size_t b = 0; b < response->heading_rad.size(); ++b)
         if (std::abs(response->heading_rad[b] - heading) < 1e-6) ib = b;

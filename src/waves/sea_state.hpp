@@ -6,7 +6,7 @@
 // Eigen matrix, nw x nb, whose rows sum to the point spectrum.
 //
 // Directions are wave propagation directions relative to the vessel's +x axis [rad]
-// (architecture.md: 180 deg head seas, 90 deg beam seas from starboard, 0 following seas).
+// (docs/conventions.md: 180 deg head seas, 90 deg beam seas from starboard, 0 following seas).
 //
 // Spreading laws, D(theta) with Delta = theta - theta_mean:
 //   long_crested  all energy in theta_mean.

@@ -3,7 +3,7 @@
 // Takes plain values (Hs, a period and which period it is, the JONSWAP gamma) and gives a
 // validated Spectrum whose density S(omega) is in m^2 s/rad, plus a default frequency grid.
 //
-// Formulas (DNV-RP-C205 (2010), section 3.5.5; method.md section 3):
+// Formulas (DNV-RP-C205 (2010), section 3.5.5; docs/method.md section 3):
 //   Pierson-Moskowitz  S_PM(w) = 5/16 Hs^2 wp^4 w^-5 exp(-5/4 (w/wp)^-4),   wp = 2 pi / Tp
 //   JONSWAP            S_J(w)  = A_g S_PM(w) g^exp(-0.5 ((w - wp) / (sigma wp))^2)
 //                      A_g = 1 - 0.287 ln g (normalisation), sigma = sigma_a (w <= wp) or
@@ -92,7 +92,7 @@ struct SpectrumParameters {
   bool exact_normalisation = false;
 };
 
-/// Peak periods below this draw a unit-slip warning [s] (style.md, Capytaine: "Tp below 2 s").
+/// Peak periods below this draw a unit-slip warning [s] (a peak period given in the wrong unit usually shows up as Tp below 2 s).
 inline constexpr double unit_slip_tp_s = 2.0;
 
 /// Errors: messages naming field, value and rule ("SpectrumParameters::hs_m = -1 violates

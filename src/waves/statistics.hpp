@@ -1,4 +1,4 @@
-// Short-term statistics of a linear response in a stationary sea state (method.md section 3).
+// Short-term statistics of a linear response in a stationary sea state (docs/method.md section 3).
 //
 // Takes sampled spectra (values on a frequency grid) and |H(omega, beta)|^2 matrices; gives
 // spectral moments, response spectra, Rayleigh amplitude statistics and Ochi-Bolton order

@@ -5,7 +5,7 @@
 #include "core/error.hpp"
 #include "response/point_motion.hpp"
 
-namespace workability::criteria {
+namespace workability::operability {
 
 const char* to_string(Response r) {
   switch (r) {
@@ -68,4 +68,4 @@ Eigen::MatrixXd transfer_function_squared(const Criterion& c, const response::Ra
   return h2;
 }
 
-}  // namespace workability::criteria
+}  // namespace workability::operability

@@ -1,4 +1,4 @@
-// Operability criteria: what response, which statistic, what limit (method.md section 4).
+// Operability criteria: what response, which statistic, what limit (docs/method.md section 4).
 // A criteria set names an operation and lists criteria; files in criteria/*.toml
 // (docs/formats/criteria.md). Limits are SI inside (rad, m, m/s, m/s^2); the file's unit is
 // kept for reports.
@@ -15,7 +15,7 @@
 #include "response/rao_set.hpp"
 #include "waves/statistics.hpp"
 
-namespace workability::criteria {
+namespace workability::operability {
 
 /// The response a criterion limits.
 enum class Response {
@@ -68,4 +68,4 @@ void resolve_points(CriteriaSet& set, const std::vector<std::pair<std::string, E
 [[nodiscard]] Eigen::MatrixXd transfer_function_squared(const Criterion& c, const response::RaoSet& raos,
                                                         double g_m_s2 = 9.80665);
 
-}  // namespace workability::criteria
+}  // namespace workability::operability

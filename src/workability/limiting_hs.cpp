@@ -110,7 +110,7 @@ double ratio_iteration(const std::function<double(double)>& value_at, double lim
 
 }  // namespace
 
-LimitTable limiting_hs(const response::RaoSet& raos, const criteria::CriteriaSet& set,
+LimitTable limiting_hs(const response::RaoSet& raos, const operability::CriteriaSet& set,
                        const std::vector<double>& heading_rad, const std::vector<double>& period_s,
                        const LimitOptions& options, const SeaStateResponse& nonlinear,
                        const SeaStateRaos& sea_state_raos) {
@@ -158,10 +158,10 @@ LimitTable limiting_hs(const response::RaoSet& raos, const criteria::CriteriaSet
   const response::RaoSet at_headings = spread ? raos : response::interpolate(raos, {}, heading_rad);
 
   for (std::size_t ic = 0; ic < nc; ++ic) {
-    const criteria::Criterion& c = set.criteria[ic];
-    const bool linear = criteria::is_linear_rao_response(c.response);
+    const operability::Criterion& c = set.criteria[ic];
+    const bool linear = operability::is_linear_rao_response(c.response);
     Eigen::MatrixXd h2;
-    if (linear) h2 = criteria::transfer_function_squared(c, at_headings, options.g_m_s2);
+    if (linear) h2 = operability::transfer_function_squared(c, at_headings, options.g_m_s2);
     for (std::size_t ih = 0; ih < nh; ++ih) {
       // |H|^2 along the fine grid for this heading (spread over directions if asked).
       Eigen::VectorXd g_fine;
@@ -203,7 +203,7 @@ LimitTable limiting_hs(const response::RaoSet& raos, const criteria::CriteriaSet
             if (jb == r.heading_count()) throw std::logic_error("sea-state RAOs lack the requested heading");
             Eigen::VectorXd g(static_cast<Eigen::Index>(r.frequency_count()));
             for (std::size_t iw = 0; iw < r.frequency_count(); ++iw)
-              g(static_cast<Eigen::Index>(iw)) = std::norm(criteria::transfer_function(c, r, iw, jb, options.g_m_s2));
+              g(static_cast<Eigen::Index>(iw)) = std::norm(operability::transfer_function(c, r, iw, jb, options.g_m_s2));
             const Eigen::VectorXd gf = interpolate_column(r.omega_rad_s, g, fine);
             const waves::SpectralMoments m = waves::response_moments(weights, gf, waves::density(s, fine));
             return m.m0 > 0.0 ? waves::statistic_value(c.statistic, m) : 0.0;
@@ -219,7 +219,7 @@ LimitTable limiting_hs(const response::RaoSet& raos, const criteria::CriteriaSet
         }
         if (!linear) {
           table.status[k] = CellStatus::not_evaluated;
-          table.status_reason[ic] = fmt::format("{}: no model for this response in this study", criteria::to_string(c.response));
+          table.status_reason[ic] = fmt::format("{}: no model for this response in this study", operability::to_string(c.response));
           continue;
         }
         // Linear: the statistic scales with Hs, so Hs_lim = limit / value(Hs = 1 m).

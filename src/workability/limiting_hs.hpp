@@ -1,5 +1,5 @@
 // Limiting significant wave heights: for each heading and wave period, the largest Hs at which
-// each criterion (and the whole set) is met (method.md sections 3-4).
+// each criterion (and the whole set) is met (docs/method.md sections 3-4).
 //
 // Linear responses scale with Hs at a fixed spectral shape, so one evaluation at Hs = 1 m gives
 // the limit directly: Hs_lim = limit / statistic(Hs = 1 m). Responses that depend on the sea
@@ -48,7 +48,7 @@ enum class CellStatus { ok, capped, not_evaluated };
 /// A sea-state-dependent response: the criterion's statistic [SI] in the given sea state
 /// (heading, spectrum at its Hs), or std::nullopt when this hook does not handle the criterion
 /// (it is then treated as linear, or as not evaluated when it cannot be).
-using SeaStateResponse = std::function<std::optional<double>(const criteria::Criterion&, double heading_rad,
+using SeaStateResponse = std::function<std::optional<double>(const operability::Criterion&, double heading_rad,
                                                              const waves::Spectrum&)>;
 
 /// Sea-state-dependent RAOs (nonlinear roll damping, a U-tank): the RAO set linearised for the
@@ -82,7 +82,7 @@ struct LimitTable {
 
 /// The limits for the given headings [rad] and periods [s]. Headings must lie within the RAO
 /// set's heading range (RAOs are interpolated linearly; no extrapolation).
-[[nodiscard]] LimitTable limiting_hs(const response::RaoSet& raos, const criteria::CriteriaSet& set,
+[[nodiscard]] LimitTable limiting_hs(const response::RaoSet& raos, const operability::CriteriaSet& set,
                                      const std::vector<double>& heading_rad, const std::vector<double>& period_s,
                                      const LimitOptions& options = {}, const SeaStateResponse& nonlinear = {},
                                      const SeaStateRaos& sea_state_raos = {});

@@ -11,22 +11,16 @@
 #include "core/parallel.hpp"
 #include "jobs/job_runs.hpp"
 #include "jobs/job_weather.hpp"
+#include "job_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
 using namespace workability::jobs;
+using workability::test::job_of;
 
 namespace {
 
 climate::Climate marin() { return climate::read_climate((test::source_dir() / "climates/northsea-marin1986").string()); }
-
-JobModel job_of(double hours, Penalty penalty = Penalty::none, double penalty_h = 0.0) {
-  JobModel j;
-  j.work_h = hours;
-  j.penalty = penalty;
-  j.penalty_h = penalty_h;
-  return j;
-}
 
 DurationDistribution exact_on(const JobModel& model, const JobWeather& w) {
   const JobModel job = job_on_weather(model, w, "test");

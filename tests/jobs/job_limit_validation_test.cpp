@@ -23,21 +23,16 @@
 #include "jobs/job_runs.hpp"
 #include "jobs/job_weather.hpp"
 #include "jobs/replay.hpp"
+#include "job_fixtures.hpp"
+#include "metocean_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
 using namespace workability::jobs;
+using workability::test::job_of;
 using namespace workability::climate::series;
 
 namespace {
-
-JobModel job_of(double hours, Penalty penalty = Penalty::none, double penalty_h = 0.0) {
-  JobModel j;
-  j.work_h = hours;
-  j.penalty = penalty;
-  j.penalty_h = penalty_h;
-  return j;
-}
 
 // Exact job on a chain with the states below `limit` workable (classes given by lower/upper).
 DurationDistribution exact_on_chain(const JobModel& model, const Eigen::MatrixXd& p, double dt,
@@ -246,20 +241,12 @@ std::vector<Candidate> compare_candidates(const TimeSeries& series, const std::v
 }  // namespace
 
 TEST(JobLimitValidation, CandidatesAgainstTheChainCountedWithTheLimitAmongItsEdges) {
-  const char* nora3 = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000101_20001231.csv";
-  const char* era5 = "metocean/ERA5_lon109.94_lat15.51_20000101_20101231.csv";
-  WORKABILITY_REQUIRE_SHARED(nora3);
-  WORKABILITY_REQUIRE_SHARED(era5);
-  SeriesReadOptions rn;
-  rn.columns.hs = "hs";
-  rn.columns.tz = "tm2";
-  SeriesReadOptions re;
-  re.columns.hs = "swh";
-  re.columns.tp = "pp1d";
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
+  WORKABILITY_REQUIRE_SHARED(test::era5_file);
   // 1 m classes up to the last one the series still occupies (NORA3 2000 peaks at 4.67 m).
   const std::vector<std::tuple<std::string, TimeSeries, std::vector<double>>> sites{
-      {"NORA3 2000", read_csv_series((test::shared_data() / nora3).string(), rn), {0.0, 1.0, 2.0, 3.0, 4.0}},
-      {"ERA5 2000-2010", read_csv_series((test::shared_data() / era5).string(), re), {0.0, 1.0, 2.0, 3.0, 4.0, 5.0}}};
+      {"NORA3 2000", test::read_nora3(), {0.0, 1.0, 2.0, 3.0, 4.0}},
+      {"ERA5 2000-2010", test::read_era5(), {0.0, 1.0, 2.0, 3.0, 4.0, 5.0}}};
   csv::Writer w({"series", "limit_hs_m", "candidate", "workable_fraction", "mean_workable_period_h", "mean_h", "p90_h",
                  "mean_error_pct", "p90_error_pct"});
   for (const auto& [name, series, coarse] : sites)

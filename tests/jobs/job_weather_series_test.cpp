@@ -14,23 +14,17 @@
 #include "jobs/job_runs.hpp"
 #include "jobs/job_weather.hpp"
 #include "jobs/replay.hpp"
+#include "job_fixtures.hpp"
+#include "metocean_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
 using namespace workability::jobs;
 using namespace workability::climate::series;
+using workability::test::job_of;
+using workability::test::read_nora3;
 
 namespace {
-
-const char* nora3 = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000101_20001231.csv";
-
-TimeSeries read_nora3() {
-  SeriesReadOptions o;
-  o.columns.hs = "hs";
-  o.columns.tz = "tm2";
-  o.columns.tp = "tp";
-  return read_csv_series((test::shared_data() / nora3).string(), o);
-}
 
 climate::Climate series_climate(const TimeSeries& s, const std::vector<double>& classes, const std::string& name) {
   SeriesClimateOptions o;
@@ -44,16 +38,10 @@ climate::Climate series_climate(const TimeSeries& s, const std::vector<double>& 
   return climate::read_climate(dir.string());
 }
 
-JobModel job_of(double hours) {
-  JobModel j;
-  j.work_h = hours;
-  return j;
-}
-
 }  // namespace
 
 TEST(SeriesJobs, ChangingTheClimatesHsClassesDoesNotChangeAReplayOrTheChain) {
-  WORKABILITY_REQUIRE_SHARED(nora3);
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
   const TimeSeries s = read_nora3();
   const auto a = series_climate(s, {0.0, 1.0, 2.0, 3.0, 4.0}, "nora3_classes_a");
   const auto b = series_climate(s, {0.0, 0.5, 1.5, 2.5, 3.5}, "nora3_classes_b");
@@ -77,7 +65,7 @@ TEST(SeriesJobs, ChangingTheClimatesHsClassesDoesNotChangeAReplayOrTheChain) {
 }
 
 TEST(SeriesJobs, ChainAndReplaySeeTheSameWorkableSteps) {
-  WORKABILITY_REQUIRE_SHARED(nora3);
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
   const TimeSeries s = read_nora3();
   SeriesWeatherOptions o;
   o.source = "nora3";
@@ -116,7 +104,7 @@ TEST(SeriesJobs, ChainAndReplaySeeTheSameWorkableSteps) {
 }
 
 TEST(SeriesJobs, ClimateFromSeriesWritesEachStatesMeanTzAndTheSeries) {
-  WORKABILITY_REQUIRE_SHARED(nora3);
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
   const TimeSeries s = read_nora3();
   const auto c = series_climate(s, {0.0, 1.0, 2.0, 3.0}, "nora3_tz_per_state");
   // Independent: the block means of the 2 h steps, then the mean Tz per class.

@@ -10,6 +10,7 @@
 #include "climate/io/series_climate.hpp"
 #include "climate/io/series_reader.hpp"
 #include "study/run_study.hpp"
+#include "metocean_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
@@ -49,13 +50,9 @@ TEST(DefaultStudy, JobDurationsFollowEachVesselsOwnLimit) {
 
 // A study on a series climate: every step's limit at its own Tz, start months, exact and replay.
 TEST(SeriesStudy, JobsOnANora3SeriesClimateByStartMonthExactAndReplay) {
-  const char* nora3 = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000101_20001231.csv";
-  WORKABILITY_REQUIRE_SHARED(nora3);
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
   using namespace workability::climate::series;
-  SeriesReadOptions read;
-  read.columns.hs = "hs";
-  read.columns.tz = "tm2";
-  const TimeSeries s = read_csv_series((test::shared_data() / nora3).string(), read);
+  const TimeSeries s = test::read_nora3();
   SeriesClimateOptions o;
   o.name = "nora3-2h";
   o.class_limits_m = {0.0, 1.0, 2.0, 3.0};

@@ -12,23 +12,16 @@
 #include "climate/io/series_reader.hpp"
 #include "core/error.hpp"
 #include "jobs/job_weather.hpp"
+#include "metocean_fixtures.hpp"
 #include "test_support.hpp"
 #include "workability/job_limits.hpp"
 
 using namespace workability;
 using namespace workability::jobs;
 using namespace workability::climate::series;
+using workability::test::read_nora3;
 
 namespace {
-
-const char* nora3 = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000101_20001231.csv";
-
-TimeSeries read_nora3() {
-  SeriesReadOptions o;
-  o.columns.hs = "hs";
-  o.columns.tz = "tm2";
-  return read_csv_series((test::shared_data() / nora3).string(), o);
-}
 
 // States 0-1, 1-2, 2-3, 3+ m with Tz 4, 5, 6, 7 s: the relation Tz = 3.5 + Hs between 0.5 and 3.5 m.
 std::vector<climate::SeaStateClass> four_states() {
@@ -115,7 +108,7 @@ TEST(JobLimits, LimitTableReadBackNeedsACompleteGridAndTheHeadingAsked) {
 }
 
 TEST(JobLimits, TzDependentLimitsPerStepFromALimitTable) {
-  WORKABILITY_REQUIRE_SHARED(nora3);
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
   const TimeSeries s = read_nora3();
   // Hlim(Tz) = 0.3 Tz [m] (stop) and 0.25 Tz (resume) on 1..12 s, heading 180 deg.
   const auto dir = test::temporary_folder("tz_limit_table");

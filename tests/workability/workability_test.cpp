@@ -27,8 +27,8 @@ response::RaoSet constant_raos(const hydro::ComplexVector6& x) {
   return r;
 }
 
-criteria::CriteriaSet one_criterion(const std::string& body) {
-  return criteria::parse_criteria("operation = 'test'\n[[criterion]]\nname = 'c'\n" + body, "test.toml");
+operability::CriteriaSet one_criterion(const std::string& body) {
+  return operability::parse_criteria("operation = 'test'\n[[criterion]]\nname = 'c'\n" + body, "test.toml");
 }
 
 }  // namespace
@@ -96,7 +96,7 @@ TEST(LimitingHs, SeaStateDependentResponsesAreFoundBySearch) {
   hydro::ComplexVector6 x = hydro::ComplexVector6::Zero();
   x(3) = 0.01;
   auto set = one_criterion("response = 'roll'\nstatistic = 'significant'\nstop = 1.0\nunit = 'rad'\n");
-  SeaStateResponse hook = [](const criteria::Criterion&, double, const waves::Spectrum& s) -> std::optional<double> {
+  SeaStateResponse hook = [](const operability::Criterion&, double, const waves::Spectrum& s) -> std::optional<double> {
     return 0.1 * s.hs_m + 0.05 * s.hs_m * s.hs_m;
   };
   LimitOptions o;
@@ -110,7 +110,7 @@ TEST(LimitingHs, SeaStateDependentResponsesAreFoundBySearch) {
 TEST(LimitingHs, MoonpoolCriterionWithoutModelIsNotEvaluatedNeverPassed) {
   hydro::ComplexVector6 x = hydro::ComplexVector6::Zero();
   x(2) = 1.0;
-  auto set = criteria::parse_criteria(
+  auto set = operability::parse_criteria(
       "operation='t'\n[[criterion]]\nname='heave'\nresponse='heave'\nstatistic='significant'\nstop=1.0\nunit='m'\n"
       "[[criterion]]\nname='mp'\nresponse='moonpool-relative-motion'\npoint_m=[0,0,0]\nstatistic='mpm-n'\nstop=2.5\nunit='m'\n",
       "t.toml");
@@ -146,17 +146,17 @@ TEST(ScatterWorkability, CountsWholeClassesUnderTheLimit) {
 }
 
 TEST(CriteriaReader, ShippedSetsParse) {
-  const auto marin = criteria::read_criteria((test::source_dir() / "criteria/marin-dsv.toml").string());
+  const auto marin = operability::read_criteria((test::source_dir() / "criteria/marin-dsv.toml").string());
   ASSERT_EQ(marin.criteria.size(), 7u);
   EXPECT_NEAR(marin.criteria[2].stop_limit, 6.0 * pi / 180.0, 1e-15);
-  EXPECT_EQ(marin.criteria[5].response, criteria::Response::transverse_acceleration_felt);
-  EXPECT_EQ(marin.criteria[6].response, criteria::Response::moonpool_relative_motion);
+  EXPECT_EQ(marin.criteria[5].response, operability::Response::transverse_acceleration_felt);
+  EXPECT_EQ(marin.criteria[6].response, operability::Response::moonpool_relative_motion);
   for (const char* f : {"criteria/sea21-container.toml", "criteria/sea21-bulk-carrier.toml"}) {
-    const auto s = criteria::read_criteria((test::source_dir() / f).string());
+    const auto s = operability::read_criteria((test::source_dir() / f).string());
     ASSERT_EQ(s.criteria.size(), 6u);
     EXPECT_EQ(s.criteria[0].statistic.statistic, waves::Statistic::characteristic);
   }
-  const auto bulk = criteria::read_criteria((test::source_dir() / "criteria/sea21-bulk-carrier.toml").string());
+  const auto bulk = operability::read_criteria((test::source_dir() / "criteria/sea21-bulk-carrier.toml").string());
   EXPECT_NEAR(bulk.criteria[5].stop_limit, 1.5 * pi / 180.0, 1e-15);
 }
 
@@ -179,7 +179,7 @@ TEST(CriteriaReader, BadCriteriaGetOneLineNamingTheField) {
   EXPECT_NE(message("response = 'roll'\nstatistic = 'largest'\nstop = 6\nunit = 'deg'\n").find("field statistic"), std::string::npos);
   EXPECT_NE(message("response = 'roll'\nstatistic = 'mpm-n'\nstop = 6\nunit = 'rad'\n").find("given as radians"), std::string::npos);
   EXPECT_NE(message("response = 'roll'\nstatistic = 'mpm-n'\nstop = 6\nunit = 'deg'\ncolour = 1\n").find("unknown key"), std::string::npos);
-  EXPECT_THROW((void)criteria::read_criteria("/nonexistent.toml"), InputError);
+  EXPECT_THROW((void)operability::read_criteria("/nonexistent.toml"), InputError);
 }
 
 TEST(LimitingHs, SeaStateDependentRaosAreFoundByRatioIteration) {

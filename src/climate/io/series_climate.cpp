@@ -131,7 +131,7 @@ SeriesClimate build_series_climate(const TimeSeries& input, const SeriesClimateO
           ? fmt::format("full transition matrix by counting transitions within gap-free runs (monthly rows with fewer "
                         "than {:g} transitions or {:g} exits take the all-months row)", o.estimate.min_row_transitions,
                         o.estimate.min_row_exits)
-          : "Rothkopf's tri-diagonal chain from the counted frequencies and threshold crossings (method.md section 6)";
+          : "Rothkopf's tri-diagonal chain from the counted frequencies and threshold crossings (docs/method.md section 6)";
 
   // states.csv, with each class's representative period: the conditional mean of the series'
   // Tz in the class (Tp where the series has no Tz). A class the series never enters takes the

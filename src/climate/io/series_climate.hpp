@@ -1,4 +1,4 @@
-// A climate folder built from a metocean time series (issue 6; docs/formats/time_series.md):
+// A climate folder built from a metocean time series (docs/formats/time_series.md):
 // what `workability climate-from-series` writes, as file contents, so that tests and the
 // validation tables use the same code as the command.
 //   build_series_climate()  series -> climate.toml, states.csv, transition_matrix.csv,

@@ -1,5 +1,5 @@
 // Seasonal sea-state processes: one transition matrix per calendar month, switched at month
-// boundaries (issue 6). The year is a 365-day year starting 1 January 00:00 UTC; the matrix
+// boundaries. The year is a 365-day year starting 1 January 00:00 UTC; the matrix
 // that moves the state from step t to t + 1 is the one of the month in which step t begins.
 // Leap days are not modelled (a 366th day would shift the boundaries by at most a day).
 #pragma once

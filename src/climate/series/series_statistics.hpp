@@ -1,4 +1,4 @@
-// Climate statistics from a metocean time series (issue 6; docs/formats/time_series.md).
+// Climate statistics from a metocean time series (docs/formats/time_series.md).
 //
 // Gap policy, applied to every statistic: a slot without Hs ends what runs through it. The
 // series is cut into segments of consecutive slots with Hs; transitions are counted only
@@ -104,7 +104,7 @@ struct ChainEstimate {
 [[nodiscard]] ChainEstimate full_chain(const Eigen::MatrixXd& counts, double time_step_h, const std::string& label,
                                        const MarkovChain* pooled = nullptr, const ChainEstimateOptions& options = {});
 
-/// Rothkopf's tri-diagonal chain (method.md section 6) from the data's frequencies
+/// Rothkopf's tri-diagonal chain (docs/method.md section 6) from the data's frequencies
 /// f(i) = sum_j C(i, j) / sum C and persistence N(k) = sum_{i <= k < j} C(i, j) / sum C
 /// (workable periods begun per step, threshold k). States never observed, and states above a
 /// threshold the data never cross upwards (in a month: seen only in a storm that began the

@@ -1,4 +1,4 @@
-// Metocean time series on a regular time grid (issue 6; docs/formats/time_series.md).
+// Metocean time series on a regular time grid (docs/formats/time_series.md).
 //
 // A TimeSeries holds one slot per time step from the first to the last record, so that a
 // missing record is visible as a missing slot and never closed up. Values that a file marks

@@ -177,7 +177,7 @@ VesselModel read_vessel(const std::string& folder) {
   v.loading.kyy_m = positive(load, "kyy_m");
   v.loading.kzz_m = positive(load, "kzz_m");
 
-  // The sections must carry the stated displacement (the check the issue asks for).
+  // The sections must carry the stated displacement (a hull that does not float at its draught is an input error).
   const HullHydrostatics hs = hull_hydrostatics(v.sections, v.draught_m);
   if (!(hs.volume_m3 > 0.0)) throw InputError(sections_path, "", "the sections enclose no immersed volume");
   const double ratio = hs.volume_m3 / v.loading.displacement_m3;

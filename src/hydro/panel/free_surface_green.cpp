@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <thread>
 #include <utility>
 #include <numbers>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "hydro/panel/gauss_legendre.hpp"
 #include "hydro/strip/green_function_2d.hpp"  // exp_e1: e^u E1(u) for Re u <= 0, Im u >= 0
 
@@ -85,18 +85,14 @@ class SmoothTable {
   SmoothTable(double step, double x_max, double z_min)
       : h_(step), nx_(static_cast<int>(std::lround(x_max / step)) + 1), nz_(static_cast<int>(std::lround(-z_min / step)) + 1),
         p_(static_cast<std::size_t>(nx_ * nz_)), q_(p_.size()) {
-    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t)
-      pool.emplace_back([this, t, threads] {
-        for (int i = static_cast<int>(t); i < nx_; i += static_cast<int>(threads))
-          for (int j = 0; j < nz_; ++j) {
-            const auto [p, q] = smooth_parts(i * h_, -j * h_);
-            p_[index(i, j)] = p;
-            q_[index(i, j)] = q;
-          }
-      });
-    for (auto& t : pool) t.join();
+    parallel_for(static_cast<std::size_t>(nx_), 0, [this](std::size_t ui) {
+      const int i = static_cast<int>(ui);
+      for (int j = 0; j < nz_; ++j) {
+        const auto [p, q] = smooth_parts(i * h_, -j * h_);
+        p_[index(i, j)] = p;
+        q_[index(i, j)] = q;
+      }
+    });
   }
   [[nodiscard]] bool covers(double x, double z) const { return x <= (nx_ - 1) * h_ && -z <= (nz_ - 1) * h_; }
   [[nodiscard]] std::pair<double, double> at(double x, double z) const {

@@ -1,14 +1,13 @@
 #include "hydro/panel/panel_method.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "core/parallel.hpp"
 #include "core/error.hpp"
 #include "hydro/panel/free_surface_green.hpp"
 #include "hydro/panel/gauss_legendre.hpp"
@@ -386,18 +385,10 @@ HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOption
   }
 
   std::vector<FrequencyResult> results(nw);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&]() {
-    for (std::size_t iw = next++; iw < nw; iw = next++)
-      results[iw] = solve_frequency(with_lid[iw] ? *lidded : *plain, options.omega_rad_s[iw], options.heading_rad,
-                                    options.rho_kg_m3, options.g_m_s2);
-  };
-  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(nw)));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+  parallel_for(nw, options.threads, [&](std::size_t iw) {
+    results[iw] = solve_frequency(with_lid[iw] ? *lidded : *plain, options.omega_rad_s[iw], options.heading_rad,
+                                  options.rho_kg_m3, options.g_m_s2);
+  });
 
   HydroDB db;
   db.omega_rad_s = options.omega_rad_s;

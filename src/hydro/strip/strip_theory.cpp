@@ -1,14 +1,13 @@
 #include "hydro/strip/strip_theory.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <thread>
 
 #include <fmt/format.h>
 
+#include "core/parallel.hpp"
 #include "core/error.hpp"
 #include "hydro/strip/section_geometry.hpp"
 #include "hydro/strip/section_hydrodynamics.hpp"
@@ -348,19 +347,7 @@ HydroDB strip_theory_database(const VesselModel& v, const StripTheoryOptions& o)
     db.radiation_damping[iw] = r.b;
     for (std::size_t ib = 0; ib < nb; ++ib) db.excitation_at(iw, ib) = excitation_vector(r, k, db.heading_rad[ib]);
   };
-  unsigned threads = o.threads > 0 ? static_cast<unsigned>(o.threads) : std::max(1u, std::thread::hardware_concurrency());
-  threads = std::min<unsigned>(threads, static_cast<unsigned>(nw));
-  if (threads <= 1) {
-    for (std::size_t iw = 0; iw < nw; ++iw) work(iw);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t)
-      pool.emplace_back([&] {
-        for (std::size_t iw = next++; iw < nw; iw = next++) work(iw);
-      });
-    for (auto& t : pool) t.join();
-  }
+  parallel_for(nw, o.threads, work);
 
   // Infinite-frequency added mass (phi = 0 on the free surface).
   Matrix6 a_inf = integrate_radiation(strips, weights, 1.0, std::numeric_limits<double>::infinity(), rho).a;

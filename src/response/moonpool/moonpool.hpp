@@ -49,7 +49,7 @@ struct Moonpool {
   double keel_draught_m = 0.0;
 
   /// Added-mass length factor kappa in a_h = rho A kappa sqrt(A), 0.3..0.7. Default 0.46:
-  /// inside the 0.41 (Fukuda 1977, circular wells) .. 0.48 range that method.md quotes;
+  /// inside the 0.41 (Fukuda 1977, circular wells) .. 0.48 range that docs/method.md quotes;
   /// the value DNV-RP-H103 (2011) section 7 uses for the piston mode of a moonpool.
   double kappa = 0.46;
   /// Optional added mass of the column [kg] (from a database or a model test); replaces the

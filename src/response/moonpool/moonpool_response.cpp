@@ -1,15 +1,14 @@
 #include "response/moonpool/moonpool_response.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
-#include <mutex>
 #include <stdexcept>
 #include <numbers>
-#include <thread>
 
 #include <fmt/format.h>
+
+#include "core/parallel.hpp"
 
 namespace workability::response::moonpool {
 
@@ -74,57 +73,33 @@ MoonpoolResponse compute_moonpool_response(const Moonpool& moonpool, double lpp_
   const std::size_t nb = out.heading_rad.size();
   out.cells.resize(na * nw * nb);
 
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads =
-      std::min<std::size_t>(out.cells.size(), options.threads > 0 ? static_cast<std::size_t>(options.threads) : hardware);
-  out.threads_used = static_cast<int>(threads);
-  std::atomic<std::size_t> next{0};
-  auto cells_on_this_thread = [&] {
-    TimeDomainWorkspace workspace;
-    for (std::size_t cell = next++; cell < out.cells.size(); cell = next++) {
-      const std::size_t ib = cell % nb;
-      const std::size_t iw = (cell / nb) % nw;
-      const std::size_t ia = cell / (nb * nw);
-      RegularWave wave;
-      wave.omega_rad_s = out.omega_rad_s[iw];
-      wave.amplitude_m = out.amplitude_m[ia];
-      wave.force_n_per_m = keel_pressure_force(moonpool, column, out.position_m, wave.omega_rad_s, out.heading_rad[ib]);
-      wave.ship_vertical_m_per_m =
-          vertical_motion_at(ship_motion(ship, wave.omega_rad_s, ship_heading[ib]), point, ship.reference_point_m);
-      const auto r = simulate_regular_wave(column, wave, options.time_domain, workspace);
-      MoonpoolCell& c = out.cells[cell];
-      c.ship_vertical_m_per_m = wave.ship_vertical_m_per_m;
-      c.termination = r.termination;
-      c.periods_simulated = r.periods_simulated;
-      if (r.termination == Termination::periodic) {
-        c.relative_motion_m_per_m = r.first_harmonic_m / wave.amplitude_m;
-        c.max_abs_h_m = r.max_abs_h_m;
-      } else {
-        const auto dfm = equivalent_linear_relative_motion(column, wave);
-        c.relative_motion_m_per_m = dfm.relative_motion_m_per_m;
-        c.max_abs_h_m = std::abs(dfm.relative_motion_m_per_m) * wave.amplitude_m;
-        c.describing_function_fallback = true;
-      }
+  out.threads_used = thread_count(options.threads, out.cells.size());
+  parallel_for(out.cells.size(), out.threads_used, [&](std::size_t cell) {
+    thread_local TimeDomainWorkspace workspace;  // scratch memory, reused by each thread's cells
+    const std::size_t ib = cell % nb;
+    const std::size_t iw = (cell / nb) % nw;
+    const std::size_t ia = cell / (nb * nw);
+    RegularWave wave;
+    wave.omega_rad_s = out.omega_rad_s[iw];
+    wave.amplitude_m = out.amplitude_m[ia];
+    wave.force_n_per_m = keel_pressure_force(moonpool, column, out.position_m, wave.omega_rad_s, out.heading_rad[ib]);
+    wave.ship_vertical_m_per_m =
+        vertical_motion_at(ship_motion(ship, wave.omega_rad_s, ship_heading[ib]), point, ship.reference_point_m);
+    const auto r = simulate_regular_wave(column, wave, options.time_domain, workspace);
+    MoonpoolCell& c = out.cells[cell];
+    c.ship_vertical_m_per_m = wave.ship_vertical_m_per_m;
+    c.termination = r.termination;
+    c.periods_simulated = r.periods_simulated;
+    if (r.termination == Termination::periodic) {
+      c.relative_motion_m_per_m = r.first_harmonic_m / wave.amplitude_m;
+      c.max_abs_h_m = r.max_abs_h_m;
+    } else {
+      const auto dfm = equivalent_linear_relative_motion(column, wave);
+      c.relative_motion_m_per_m = dfm.relative_motion_m_per_m;
+      c.max_abs_h_m = std::abs(dfm.relative_motion_m_per_m) * wave.amplitude_m;
+      c.describing_function_fallback = true;
     }
-  };
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      cells_on_this_thread();
-    } catch (...) {
-      // A thread must not end in an exception: keep the first one, stop handing out cells,
-      // and rethrow it on the calling thread after the join.
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = out.cells.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   return out;
 }
 

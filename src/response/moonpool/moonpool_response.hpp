@@ -43,7 +43,7 @@ struct MoonpoolResponseOptions {
   TimeDomainOptions time_domain;
   double rho_kg_m3 = 1025.0;
   double g_m_s2 = 9.80665;
-  /// Column length T + h in the inertia (method.md form); false: T only.
+  /// Column length T + h in the inertia (docs/method.md form); false: T only.
   bool variable_mass = true;
   /// Worker threads; 0: std::thread::hardware_concurrency().
   int threads = 0;

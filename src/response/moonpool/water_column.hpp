@@ -1,5 +1,5 @@
 // The moonpool water column as a one-degree-of-freedom oscillator (after Aalbers 1984, "The
-// water motions in a moonpool", Ocean Engineering 11(6); structure in method.md section 2).
+// water motions in a moonpool", Ocean Engineering 11(6); structure in docs/method.md section 2).
 //
 // Unknown h(t): water surface in the moonpool relative to the ship, positive up. Ship
 // vertical motion at the moonpool z(t). The column reaches from the keel opening (depth T
@@ -12,7 +12,7 @@
 //   c    = rho g A                    (column weight against the keel's hydrostatic pressure
 //                                      rho g (T - z): the net restoring force is -c (h + z))
 //
-// i.e. the method.md form with coupling(z'', z', z) = m(h) z'' + c z. The damping acts on the
+// i.e. the docs/method.md form with coupling(z'', z', z) = m(h) z'' + c z. The damping acts on the
 // flow through the keel opening, which is the relative velocity h'. F_wave is the undisturbed
 // (Froude-Krylov) pressure of the incident wave over the keel opening unless the user gives a
 // force: deep water, F = rho g A e^{-kT} P(k) e^{-i k (x cos(beta) + y sin(beta))} per unit
@@ -22,7 +22,7 @@
 //
 // Frequency domain (this header): the same equation, mass taken at h = 0, with the quadratic
 // term replaced by its describing-function equivalent b_eq = b1 + (8 / (3 pi)) w |h_a| b2
-// (equal energy dissipated per cycle, as for roll in method.md).
+// (equal energy dissipated per cycle, as for roll in docs/method.md).
 #pragma once
 
 #include <complex>
@@ -43,7 +43,7 @@ struct WaterColumn {
   double quadratic_damping = 0.0;///< b2 [N s^2/m^2]
   double rho_kg_m3 = 1025.0;
   double g_m_s2 = 9.80665;
-  /// true: m(h) = rho A (T + h) + a_h (method.md); false: m = rho A T + a_h (linear inertia).
+  /// true: m(h) = rho A (T + h) + a_h (docs/method.md); false: m = rho A T + a_h (linear inertia).
   bool variable_mass = true;
 
   [[nodiscard]] double mass_at_rest_kg() const { return rho_kg_m3 * area_m2 * draught_m + added_mass_kg; }
@@ -73,7 +73,7 @@ struct RegularWave {
                                                        const Eigen::Vector2d& position_m, double omega_rad_s,
                                                        double heading_rad);
 
-/// Vertical motion at a point from six motion amplitudes: s = xi + theta x r (method.md),
+/// Vertical motion at a point from six motion amplitudes: s = xi + theta x r (docs/method.md),
 /// z = heave + roll * r_y - pitch * r_x, r = point - reference point.
 [[nodiscard]] std::complex<double> vertical_motion_at(const hydro::ComplexVector6& motion,
                                                       const Eigen::Vector3d& point_m,

@@ -1,6 +1,6 @@
 // Equivalent linearisation of a nonlinear roll damping moment
 //   M_d = B1 phidot + B2 phidot |phidot| + B3 phidot^3
-// by a linear B_eq phidot (method.md section 2):
+// by a linear B_eq phidot (docs/method.md section 2):
 //  - regular motion phi = phi_a sin(w t): equal energy dissipated per cycle,
 //      B_eq = B1 + 8/(3 pi) w phi_a B2 + 3/4 w^2 phi_a^2 B3;
 //  - Gaussian roll velocity of standard deviation sigma (stochastic linearisation, minimum mean

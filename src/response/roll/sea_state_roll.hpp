@@ -92,7 +92,7 @@ struct SeaStateRollResult {
                                                 const waves::Spectrum& spectrum, double heading_rad,
                                                 const SeaStateRollOptions& options = {});
 
-/// The same loop on a precomputed base response (the workability stage computes it once per vessel).
+/// The same loop on a precomputed base response (the study stage, study/vessel_responses.cpp, computes it once per vessel).
 [[nodiscard]] SeaStateRollResult sea_state_roll(const hydro::HydroDB& db, const RollBaseResponse& base,
                                                 const VesselRollModel& model, const waves::Spectrum& spectrum,
                                                 double heading_rad, const SeaStateRollOptions& options = {});

@@ -1,6 +1,6 @@
 // U-tube anti-roll tank as an extra degree of freedom coupled to roll (Stigter 1966; coefficients
 // as in Holden, Perez & Fossen 2011, "A Lagrangian approach to nonlinear modeling of anti-roll
-// tanks", Ocean Engineering 38; method.md section 2).
+// tanks", Ocean Engineering 38; docs/method.md section 2).
 //
 // Two wing tanks of width b_r (athwartships) and length t (fore-aft), centre distance W, joined by
 // a duct of height h_d; fluid height h0 above the duct; the duct lies z_d below the roll axis.

@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/toml_file.hpp"
 
-namespace workability::criteria {
+namespace workability::operability {
 
 namespace {
 
@@ -141,4 +141,4 @@ CriteriaSet read_criteria(const std::string& path) {
   return parse_criteria(text.str(), path);
 }
 
-}  // namespace workability::criteria
+}  // namespace workability::operability

@@ -5,9 +5,9 @@
 
 #include "workability/criteria.hpp"
 
-namespace workability::criteria {
+namespace workability::operability {
 
 [[nodiscard]] CriteriaSet read_criteria(const std::string& path);
 [[nodiscard]] CriteriaSet parse_criteria(const std::string& text, const std::string& path);
 
-}  // namespace workability::criteria
+}  // namespace workability::operability
