@@ -43,14 +43,14 @@ void run(const LimitsOptions& o, const workability::Progress& progress) {
   const auto responses = study::vessel_responses(vs, headings, false);
   operability::resolve_points(set, responses.points);
   progress.say("limits: limiting Hs ...");
-  const auto table = operability::limiting_hs(responses.raos, set, headings, scatter.tz_centre_s, lo, responses.moonpool,
+  const auto table = operability::limiting_hs(responses.raos, set, headings, scatter.tz_centre_s, lo, responses.models,
                                               responses.sea_state_raos);
   std::vector<std::vector<double>> workability;
   for (std::size_t ic = 0; ic <= set.criteria.size(); ++ic) workability.push_back(operability::scatter_workability(table, scatter, ic));
   OutputFolder out(o.out);
   for (const auto& n : notes) out.note(n);
   for (const auto& n : responses.notes) out.note(n);
-  for (const auto& [kind, entry] : *responses.runtime_notes)
+  for (const auto& [kind, entry] : table.diagnostics.by_kind)
     out.note(fmt::format("{} sea states evaluated gave this kind of message; the first: {}", entry.first, entry.second));
   out.add("limiting_hs.csv", report::limiting_hs_csv(table));
   out.add("workability.csv", report::workability_csv(table, workability));

@@ -81,8 +81,7 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
 
   const hydro::VesselModel vessel = hydro::read_vessel(o.vessel);
   const std::string manifest_path = vessel.folder + "/vessel.toml";
-  const TomlTable manifest = TomlTable::read_file(manifest_path);
-  const auto moonpool = mp::read_moonpool(manifest, vessel.draught_m);
+  const auto moonpool = mp::read_moonpool(*vessel.manifest, vessel.draught_m);
   if (!moonpool)
     throw InputError(manifest_path, "field moonpool", "missing table [moonpool] (docs/formats/moonpool.md)");
 
@@ -123,7 +122,7 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
                        moonpool->station, response.position_m.x(), response.position_m.y(), moonpool->keel_draught_m));
   out.note(fmt::format("piston-mode natural period T0 = {:.3f} s (2 pi sqrt((T + a_h / (rho A)) / g))",
                        response.piston_natural_period_s));
-  out.note("ship motions: " + db.provenance.source + " (" + db.provenance.reader +
+  out.note("ship motions: " + db.provenance.source + " (" + hydro::to_string(db.provenance.origin) +
            ") and the 6-DOF equations of motion without viscous roll damping" +
            (moonpool->offset_m == 0.0 ? " (the moonpool is on the centre line: roll does not enter its vertical motion)"
                                       : " (the moonpool is off the centre line: undamped roll enters its vertical motion)"));

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "hydro/io/database_file.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/output_folder.hpp"
@@ -53,11 +54,9 @@ std::vector<double> parse_headings_deg(const std::string& text) {
   return headings;
 }
 
-/// The one place that knows where databases come from.
 workability::hydro::HydroDB load_database(const RaosOptions& o) {
-  using namespace workability;
-  if (!o.wamit.empty()) return hydro::read_wamit(o.wamit);
-  return hydro::read_capytaine(o.capytaine);
+  using namespace workability::hydro;
+  return o.wamit.empty() ? load_database(DatabaseFile::capytaine, o.capytaine) : load_database(DatabaseFile::wamit, o.wamit);
 }
 
 void run_raos(const RaosOptions& o, const workability::Progress& progress) {
@@ -87,7 +86,7 @@ void run_raos(const RaosOptions& o, const workability::Progress& progress) {
     if (o.write_wamit) db = *responses.database;
   } else {
     db = load_database(o);
-    out.note("database: " + db.provenance.source + " (" + db.provenance.reader + "): " + db.provenance.notes);
+    out.note("database: " + db.provenance.source + " (" + hydro::to_string(db.provenance.origin) + "): " + db.provenance.notes);
     if (!headings.empty()) {
       db = hydro::interpolate(db, {}, headings);
       out.note("excitation interpolated linearly in heading onto --headings " + o.headings + " deg");

@@ -21,4 +21,8 @@ InputError::InputError(std::string file, std::string where, std::string problem)
       where_(std::move(where)),
       problem_(std::move(problem)) {}
 
+void throw_if_invalid(const std::vector<std::string>& problems, const std::string& file, const std::string& where) {
+  if (!problems.empty()) throw InputError(file, where, problems.front());
+}
+
 }  // namespace workability

@@ -7,6 +7,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace workability {
 
@@ -26,5 +27,10 @@ class InputError : public std::runtime_error {
   std::string where_;
   std::string problem_;
 };
+
+/// The one way option and field validation reaches the user: throws InputError(file, where,
+/// the first problem) when `problems` (the messages of a validate() function, which name the
+/// field, its value and the rule) is not empty. `file` is the user's file or option.
+void throw_if_invalid(const std::vector<std::string>& problems, const std::string& file, const std::string& where = "");
 
 }  // namespace workability

@@ -2,6 +2,16 @@
 
 namespace workability::hydro {
 
+const char* to_string(DatabaseOrigin origin) {
+  switch (origin) {
+    case DatabaseOrigin::wamit: return "wamit";
+    case DatabaseOrigin::capytaine: return "capytaine";
+    case DatabaseOrigin::strip_theory: return "strip-theory";
+    case DatabaseOrigin::panel_method: return "panel-method";
+  }
+  return "?";
+}
+
 const char* to_string(Dof dof) {
   switch (dof) {
     case Dof::surge: return "surge";

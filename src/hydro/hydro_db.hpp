@@ -34,10 +34,15 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 using ComplexVector6 = Eigen::Matrix<std::complex<double>, 6, 1>;
 using ComplexMatrix6 = Eigen::Matrix<std::complex<double>, 6, 6>;
 
+/// What made a database.
+enum class DatabaseOrigin { wamit, capytaine, strip_theory, panel_method };
+/// "wamit", "capytaine", "strip-theory", "panel-method".
+[[nodiscard]] const char* to_string(DatabaseOrigin origin);
+
 /// Where a database came from and with which constants it was made.
 struct Provenance {
   std::string source;  ///< file or folder read, or "strip theory: vessels/dsv-80"
-  std::string reader;  ///< "wamit", "capytaine", "strip-theory", ...
+  DatabaseOrigin origin = DatabaseOrigin::wamit;  ///< the reader or solver that made it
   std::string notes;   ///< conversions applied, in words
 };
 

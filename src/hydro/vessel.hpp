@@ -8,9 +8,12 @@
 // Stations: 0 at the aft perpendicular, 20 at the forward one, x = (station - 10) / 20 * Lpp.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/toml_file.hpp"
 
 namespace workability::hydro {
 
@@ -73,6 +76,9 @@ struct VesselModel {
   Loading loading;
   std::vector<PointOfInterest> points;
   HydrodynamicsSettings hydrodynamics;  ///< [hydrodynamics] of vessel.toml (default: strip theory)
+  /// vessel.toml as parsed, for the readers of the tables this struct does not hold (roll
+  /// devices, the moonpool): the file is read once per vessel.
+  std::shared_ptr<const TomlTable> manifest;
 };
 
 /// Body-frame x of a station [m]: x = (station - 10) / 20 * Lpp.

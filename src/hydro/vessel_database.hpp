@@ -23,7 +23,7 @@ struct DatabaseRequest {
   std::optional<HydrodynamicMethod> method;
 };
 
-/// The database; provenance.reader says which method made it ("strip-theory", "panel-method").
+/// The database; provenance.origin says which method made it.
 [[nodiscard]] HydroDB vessel_database(const VesselModel& vessel, const DatabaseRequest& request);
 
 }  // namespace workability::hydro

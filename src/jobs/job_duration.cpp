@@ -380,7 +380,7 @@ void simulate_range_sojourns(const detail::RuleTable& rules, const SojournSample
 SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& process,
                           const Eigen::VectorXd& start_probability, const SimulationOptions& options) {
   check_inputs(job, process, start_probability);
-  if (options.realisations == 0) throw std::invalid_argument("SimulationOptions::realisations = 0 violates: > 0");
+  if (options.realisations == 0) throw std::invalid_argument("realisations = 0 violates: > 0");
   const detail::RuleTable rules = detail::compile_rules(job, process.time_step_h);
   const auto samplers = climate::make_samplers(process);
   const bool seasonal = process.schedule.size() > 1;

@@ -29,24 +29,24 @@ std::vector<std::string> validate(const JobModel& job, double time_step_h, std::
   std::vector<std::string> errors;
   if (!(time_step_h > 0.0)) errors.push_back(fmt::format("time step = {} h violates: > 0", time_step_h));
   if (!(job.work_h > 0.0) || !std::isfinite(job.work_h))
-    errors.push_back(fmt::format("JobModel::work_h = {} violates: > 0", job.work_h));
+    errors.push_back(fmt::format("work_h = {} violates: > 0", job.work_h));
   if (job.penalty_h < 0.0 || !std::isfinite(job.penalty_h))
-    errors.push_back(fmt::format("JobModel::penalty_h = {} violates: >= 0", job.penalty_h));
+    errors.push_back(fmt::format("penalty_h = {} violates: >= 0", job.penalty_h));
   else if (time_step_h > 0.0 && !whole_steps(job.penalty_h, time_step_h))
-    errors.push_back(fmt::format("JobModel::penalty_h = {} violates: a whole number of {} h climate steps",
+    errors.push_back(fmt::format("penalty_h = {} violates: a whole number of {} h climate steps",
                                  job.penalty_h, time_step_h));
   if (job.stop_workable.size() != state_count)
-    errors.push_back(fmt::format("JobModel::stop_workable has {} states, the climate {}", job.stop_workable.size(), state_count));
+    errors.push_back(fmt::format("stop_workable has {} states, the climate {}", job.stop_workable.size(), state_count));
   if (job.resume_workable.size() != state_count)
-    errors.push_back(fmt::format("JobModel::resume_workable has {} states, the climate {}", job.resume_workable.size(), state_count));
+    errors.push_back(fmt::format("resume_workable has {} states, the climate {}", job.resume_workable.size(), state_count));
   if (job.stop_workable.size() == job.resume_workable.size())
     for (std::size_t s = 0; s < job.stop_workable.size(); ++s)
       if (job.resume_workable[s] && !job.stop_workable[s])
-        errors.push_back(fmt::format("JobModel::resume_workable: state {} may resume but not continue; the resume "
+        errors.push_back(fmt::format("resume_workable: state {} may resume but not continue; the resume "
                                      "limit must be within the stop limit", s + 1));
   bool any = false;
   for (bool b : job.resume_workable) any = any || b;
-  if (!any && !job.resume_workable.empty()) errors.emplace_back("JobModel::resume_workable: no state allows work to start");
+  if (!any && !job.resume_workable.empty()) errors.emplace_back("resume_workable: no state allows work to start");
   return errors;
 }
 

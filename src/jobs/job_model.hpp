@@ -38,7 +38,7 @@ struct JobModel {
 };
 
 /// Checks a model against a climate step and state count; returns messages naming the field,
-/// value and rule ("JobModel::penalty_h = 5 violates: a whole number of 2 h steps"); empty if valid.
+/// value and rule ("penalty_h = 5 violates: a whole number of 2 h steps"); empty if valid.
 [[nodiscard]] std::vector<std::string> validate(const JobModel& job, double time_step_h, std::size_t state_count);
 
 /// Parses "none", "lost-work:P", "restart-delay:P" (P in hours); throws InputError naming `field`.

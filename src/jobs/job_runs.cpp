@@ -57,8 +57,7 @@ std::vector<unsigned> parse_start_months(const std::string& text, const std::str
 JobModel job_on_weather(JobModel job, const JobWeather& weather, const std::string& field) {
   job.stop_workable = weather.stop_workable;
   job.resume_workable = weather.resume_workable;
-  const auto errors = validate(job, weather.chain.time_step_h, weather.chain.state_count());
-  if (!errors.empty()) throw InputError(field, "", errors.front());
+  throw_if_invalid(validate(job, weather.chain.time_step_h, weather.chain.state_count()), field);
   return job;
 }
 

@@ -57,13 +57,12 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
     vr.notes = responses.notes;
     operability::CriteriaSet set = base_criteria;
     operability::resolve_points(set, responses.points);
-    const auto& nonlinear = responses.moonpool;  // sea-state-dependent responses outside the RAOs
 
     if (result.scatter_climate) {
       progress.say(fmt::format("study: {}: limiting Hs on the scatter diagram ...", vs.name));
       const auto& scatter = *result.scatter_climate->scatter;
       vr.scatter_limits = operability::limiting_hs(responses.raos, set, spec.heading_rad, scatter.tz_centre_s, spec.limits,
-                                                   nonlinear, responses.sea_state_raos);
+                                                   responses.models, responses.sea_state_raos);
       note_energy_outside(*vr.scatter_limits, vs.name, vr.notes);
       for (std::size_t ic = 0; ic <= set.criteria.size(); ++ic) {
         vr.workability.push_back(operability::scatter_workability(*vr.scatter_limits, scatter, ic));
@@ -76,7 +75,7 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
       progress.say(fmt::format("study: {}: job durations ...", vs.name));
       const JobClimate& jc = *result.job_climate;
       vr.job_limits = operability::limiting_hs(responses.raos, set, spec.heading_rad, job_limit_periods(jc), spec.limits,
-                                               nonlinear, responses.sea_state_raos);
+                                               responses.models, responses.sea_state_raos);
       vr.jobs = job_durations(spec.job, jc, *vr.job_limits, spec.file);
       for (const auto& hj : vr.jobs) {
         for (const auto& n : hj.weather.notes) vr.notes.push_back(fmt::format("{}: heading {:g} deg: {}", vs.name, deg(hj.heading_rad), n));
@@ -85,8 +84,12 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
                                          vs.name, deg(hj.heading_rad), jc.climate.name));
       }
     }
-    for (const auto& [kind, entry] : *responses.runtime_notes)
-      vr.notes.push_back(fmt::format("{} sea states evaluated gave this kind of message; the first: {}", entry.first, entry.second));
+    operability::LimitDiagnostics said;
+    if (vr.scatter_limits) said.merge(vr.scatter_limits->diagnostics);
+    if (vr.job_limits) said.merge(vr.job_limits->diagnostics);
+    for (const auto& [kind, entry] : said.by_kind)
+      vr.notes.push_back(fmt::format("{}: {} sea states evaluated gave this kind of message; the first: {}", vs.name,
+                                     entry.first, entry.second));
     progress.say(fmt::format("study: {}: done in {:.2f} s", vs.name,
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
     result.vessels.push_back(std::move(vr));

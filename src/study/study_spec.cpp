@@ -47,16 +47,17 @@ StudySpec read_study(const std::string& path) {
     if (auto k = sp->optional_string("spreading")) s.limits.spreading.kind = waves::parse_spreading_kind(*k, path, "field spectrum.spreading");
     if (auto e = sp->optional_number("spreading_exponent")) s.limits.spreading.exponent = *e;
   }
-  for (const auto& e : operability::validate(s.limits)) throw InputError(path, "spectrum", e);
+  throw_if_invalid(operability::validate(s.limits), path, "spectrum");
   for (const auto& v : t.tables("vessel")) {
-    v.check_keys({"name", "folder", "raos", "wamit", "points_from", "hydrodynamics"});
+    v.check_keys({"name", "folder", "raos", "wamit", "capytaine", "points_from", "hydrodynamics"});
     VesselSpec vs;
     vs.name = v.string("name");
     int given = 0;
     if (auto f = v.optional_string("folder")) { vs.source = VesselSource::vessel_folder; vs.path = v.resolve(*f); ++given; }
     if (auto f = v.optional_string("raos")) { vs.source = VesselSource::raos_csv; vs.path = v.resolve(*f); ++given; }
     if (auto f = v.optional_string("wamit")) { vs.source = VesselSource::wamit; vs.path = v.resolve(*f); ++given; }
-    if (given != 1) throw InputError(path, "vessel " + vs.name, "give exactly one of folder, raos or wamit");
+    if (auto f = v.optional_string("capytaine")) { vs.source = VesselSource::capytaine; vs.path = v.resolve(*f); ++given; }
+    if (given != 1) throw InputError(path, "vessel " + vs.name, "give exactly one of folder, raos, wamit or capytaine");
     if (auto p = v.optional_string("points_from")) vs.points_from = v.resolve(*p);
     if (auto h = v.optional_string("hydrodynamics")) {
       if (vs.source != VesselSource::vessel_folder)

@@ -20,6 +20,7 @@ enum class VesselSource {
   vessel_folder,  ///< vessels/<name>/: its hydrodynamics (strip theory or the panel method) + equations of motion (+ devices)
   raos_csv,       ///< a RAO file in the project's CSV format
   wamit,          ///< a WAMIT run (prefix: .1 .3 .hst .frc) solved with our equations of motion
+  capytaine,      ///< a Capytaine NetCDF database solved with our equations of motion
 };
 
 struct VesselSpec {

@@ -12,7 +12,7 @@
 #include "core/error.hpp"
 #include "core/toml_file.hpp"
 #include "hydro/io/vessel_reader.hpp"
-#include "hydro/io/wamit.hpp"
+#include "hydro/io/database_file.hpp"
 #include "hydro/vessel_database.hpp"
 #include "response/equations_of_motion.hpp"
 #include "response/io/rao_csv.hpp"
@@ -20,6 +20,7 @@
 #include "response/moonpool/moonpool_response.hpp"
 #include "response/roll/sea_state_roll.hpp"
 #include "workability/criteria.hpp"
+#include "workability/sea_state_models.hpp"
 
 namespace workability::study {
 
@@ -56,10 +57,13 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
   if (spec.source == VesselSource::raos_csv) {
     out.raos = response::read_rao_csv(spec.path);
     out.notes.push_back(fmt::format("{}: RAOs read from {}", spec.name, spec.path));
-  } else if (spec.source == VesselSource::wamit) {
-    out.database = std::make_shared<const hydro::HydroDB>(hydro::read_wamit(spec.path));
+  } else if (spec.source == VesselSource::wamit || spec.source == VesselSource::capytaine) {
+    const bool wamit = spec.source == VesselSource::wamit;
+    out.database = std::make_shared<const hydro::HydroDB>(
+        hydro::load_database(wamit ? hydro::DatabaseFile::wamit : hydro::DatabaseFile::capytaine, spec.path));
     out.raos = response::solve_raos(*out.database);
-    out.notes.push_back(fmt::format("{}: RAOs from the WAMIT database {} and our equations of motion", spec.name, spec.path));
+    out.notes.push_back(fmt::format("{}: RAOs from the {} database {} and our equations of motion", spec.name,
+                                    wamit ? "WAMIT" : "Capytaine", spec.path));
   }
   if (spec.source != VesselSource::vessel_folder) {
     if (!spec.points_from.empty()) out.points = points_of(hydro::read_vessel(spec.points_from));
@@ -73,18 +77,18 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
   request.heading_rad = headings_for(heading_rad, for_spreading);
   request.method = spec.hydrodynamics;
   auto db = std::make_shared<const hydro::HydroDB>(hydro::vessel_database(vessel, request));
-  const bool panel = db->provenance.reader == "panel-method";
+  const bool panel = db->provenance.origin == hydro::DatabaseOrigin::panel_method;
   out.notes.push_back(fmt::format("{}: {} on {} frequencies {:.2f}..{:.2f} rad/s and {} headings{}", spec.name,
                                   panel ? "3-D panel method" : "strip theory", request.omega_rad_s.size(),
                                   request.omega_rad_s.front(), request.omega_rad_s.back(), request.heading_rad.size(),
                                   panel ? " (" + db->provenance.notes + ")" : std::string()));
 
   out.database = db;
-  const auto manifest = TomlTable::read_file((std::filesystem::path(spec.path) / "vessel.toml").string());
+  const TomlTable& manifest = *vessel.manifest;
   const bool roll_devices =
       manifest.contains("roll_damping") || manifest.contains("bilge_keels") || manifest.contains("anti_roll_tank");
   if (roll_devices) {
-    const auto devices = response::roll::read_roll_devices(spec.path);
+    const auto devices = response::roll::read_roll_devices(manifest);
     auto model = std::make_shared<const response::roll::VesselRollModel>(response::roll::make_vessel_roll_model(vessel, devices, *db));
     for (const auto& n : model->notes) out.notes.push_back(spec.name + ": " + n);
     // Linear RAOs for the linear parts of a report: roll damping at the reference amplitude.
@@ -94,29 +98,20 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
     auto base = std::make_shared<const response::roll::RollBaseResponse>(response::roll::roll_base_response(*db));
     auto cache = std::make_shared<std::map<std::tuple<double, double, double>, response::RaoSet>>();
     auto mutex = std::make_shared<std::mutex>();
-    auto runtime = out.runtime_notes;
-    const std::string name = spec.name;
-    out.sea_state_raos = [db, base, model, cache, mutex, runtime, name](double heading, const waves::Spectrum& s) {
+    out.sea_state_raos = [db, base, model, cache, mutex](double heading, const waves::Spectrum& s) {
       const auto key = std::make_tuple(heading, s.tp_s, s.hs_m);
       {
         std::lock_guard<std::mutex> lock(*mutex);
-        if (auto it = cache->find(key); it != cache->end()) return it->second;
+        if (auto it = cache->find(key); it != cache->end()) return operability::SeaStateRaoResult{it->second, {}};
       }
       const auto r = response::roll::sea_state_roll(*db, *base, *model, s, heading);
+      // What the loop reported (non-convergence, tank saturation), once per sea state computed.
+      operability::SeaStateRaoResult result{r.raos, r.warnings};
+      if (r.termination != response::roll::Termination::converged)
+        result.messages.insert(result.messages.begin(), "roll linearisation: " + r.message);
       std::lock_guard<std::mutex> lock(*mutex);
-      // Say what the loop reported (non-convergence, tank saturation), once per kind of message.
-      std::vector<std::string> said;
-      if (r.termination != response::roll::Termination::converged) said.push_back("roll linearisation: " + r.message);
-      for (const auto& w : r.warnings) said.push_back(w);
-      for (const auto& w : said) {
-        // One note per kind of message: numbers vary from sea state to sea state, so the key
-        // is the text up to its first digit; the first full message is kept as the example.
-        const std::string kind = name + ": " + w.substr(0, w.find_first_of("0123456789"));
-        auto& entry = (*runtime)[kind];
-        if (entry.first == 0) entry.second = name + ": " + w;
-        ++entry.first;
-      }
-      return cache->emplace(key, r.raos).first->second;
+      cache->emplace(key, r.raos);
+      return result;
     };
     out.notes.push_back(fmt::format("{}: roll damping by {}, stochastically linearised per sea state{}", spec.name,
                                     response::roll::to_string(devices.settings.method),
@@ -133,15 +128,7 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
         response::moonpool::compute_moonpool_response(*mp, vessel.lpp_m, out.raos, mo));
     out.notes.push_back(fmt::format("{}: moonpool water column in the time domain at amplitudes {} m; piston period {:.2f} s",
                                     spec.name, fmt::join(mo.amplitudes_m, ", "), response->piston_natural_period_s));
-    out.moonpool = [response](const operability::Criterion& c, double heading, const waves::Spectrum& s) -> std::optional<double> {
-      if (c.response != operability::Response::moonpool_relative_motion) return std::nullopt;
-      std::size_t ib = response->heading_rad.size();
-      for (std::size_t b = 0; b < response->heading_rad.size(); ++b)
-        if (std::abs(response->heading_rad[b] - heading) < 1e-6) ib = b;
-      if (ib == response->heading_rad.size()) return std::nullopt;
-      const auto st = response::moonpool::relative_motion_statistics(*response, ib, s);
-      return waves::statistic_value(c.statistic, st.moments);
-    };
+    out.models.push_back(operability::moonpool_model(response));
   }
   return out;
 }

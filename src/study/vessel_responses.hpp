@@ -3,7 +3,6 @@
 // U-tank through the stochastic linearisation; the moonpool water column).
 #pragma once
 
-#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -24,11 +23,9 @@ struct VesselResponses {
   response::RaoSet raos;  ///< linear RAOs (roll linearised at the reference amplitude if devices exist)
   std::vector<std::pair<std::string, Eigen::Vector3d>> points;
   operability::SeaStateRaos sea_state_raos;  ///< empty: the RAOs do not depend on the sea state
-  operability::SeaStateResponse moonpool;    ///< empty: no moonpool model
+  /// Responses outside the RAOs that depend on the sea state (the moonpool water column).
+  operability::SeaStateModels models;
   std::vector<std::string> notes;            ///< what was computed and assumed, for notes.txt
-  /// Messages raised while the sea-state hooks run, by kind: (number of sea states, first message).
-  std::shared_ptr<std::map<std::string, std::pair<int, std::string>>> runtime_notes =
-      std::make_shared<std::map<std::string, std::pair<int, std::string>>>();
 };
 
 /// Frequencies used for vessels computed from their folders [rad/s].

@@ -33,7 +33,7 @@ std::vector<std::string> validate(const Spreading& spreading) {
   std::vector<std::string> m;
   if (spreading.kind != SpreadingKind::long_crested &&
       (!(spreading.exponent > 0.0) || !std::isfinite(spreading.exponent)))
-    m.push_back(fmt::format("Spreading::exponent = {} violates 0 < exponent < inf ({} spreading)",
+    m.push_back(fmt::format("exponent = {} violates 0 < exponent < inf ({} spreading)",
                             spreading.exponent, to_string(spreading.kind)));
   return m;
 }

@@ -83,20 +83,20 @@ double jonswap_exact_normalisation(double gamma, double sigma_a, double sigma_b)
 std::vector<std::string> validate(const SpectrumParameters& p) {
   std::vector<std::string> m;
   if (!(p.hs_m > 0.0) || !std::isfinite(p.hs_m))
-    m.push_back(fmt::format("SpectrumParameters::hs_m = {} violates 0 < hs_m < inf (significant wave height in m)",
+    m.push_back(fmt::format("hs_m = {} violates 0 < hs_m < inf (significant wave height in m)",
                             p.hs_m));
   if (!(p.period_s > 0.0) || !std::isfinite(p.period_s))
-    m.push_back(fmt::format("SpectrumParameters::period_s = {} ({}) violates 0 < period_s < inf (a wave period in s)",
+    m.push_back(fmt::format("period_s = {} ({}) violates 0 < period_s < inf (a wave period in s)",
                             p.period_s, to_string(p.period_kind)));
   if (p.shape == SpectrumShape::jonswap) {
     if (!(p.gamma >= 1.0 && p.gamma <= 7.0))
-      m.push_back(fmt::format("SpectrumParameters::gamma = {} violates 1 <= gamma <= 7 (the DNV-RP-C205 range "
+      m.push_back(fmt::format("gamma = {} violates 1 <= gamma <= 7 (the DNV-RP-C205 range "
                               "of the JONSWAP peak enhancement factor)",
                               p.gamma));
     if (!(p.sigma_a > 0.0 && p.sigma_a < 1.0))
-      m.push_back(fmt::format("SpectrumParameters::sigma_a = {} violates 0 < sigma_a < 1", p.sigma_a));
+      m.push_back(fmt::format("sigma_a = {} violates 0 < sigma_a < 1", p.sigma_a));
     if (!(p.sigma_b > 0.0 && p.sigma_b < 1.0))
-      m.push_back(fmt::format("SpectrumParameters::sigma_b = {} violates 0 < sigma_b < 1", p.sigma_b));
+      m.push_back(fmt::format("sigma_b = {} violates 0 < sigma_b < 1", p.sigma_b));
   }
   return m;
 }
@@ -106,7 +106,7 @@ std::vector<std::string> warnings(const SpectrumParameters& p) {
   if (!validate(p).empty()) return m;
   const double tp = make_spectrum(p).tp_s;
   if (tp < unit_slip_tp_s)
-    m.push_back(fmt::format("SpectrumParameters::period_s = {} ({}) gives a peak period of {:.3g} s, below {} s: "
+    m.push_back(fmt::format("period_s = {} ({}) gives a peak period of {:.3g} s, below {} s: "
                             "a classic unit slip (a frequency given where a period in seconds is expected?)",
                             p.period_s, to_string(p.period_kind), tp, unit_slip_tp_s));
   return m;
@@ -169,14 +169,14 @@ Eigen::VectorXd density(const Spectrum& spectrum, std::span<const double> omega_
 std::vector<std::string> validate(const FrequencyGridOptions& o) {
   std::vector<std::string> m;
   if (!(o.omega_min_rad_s > 0.0) || !std::isfinite(o.omega_min_rad_s))
-    m.push_back(fmt::format("FrequencyGridOptions::omega_min_rad_s = {} violates omega_min_rad_s > 0",
+    m.push_back(fmt::format("omega_min_rad_s = {} violates omega_min_rad_s > 0",
                             o.omega_min_rad_s));
   if (!(o.omega_max_rad_s > o.omega_min_rad_s) || !std::isfinite(o.omega_max_rad_s))
-    m.push_back(fmt::format("FrequencyGridOptions::omega_max_rad_s = {} violates omega_max_rad_s > "
+    m.push_back(fmt::format("omega_max_rad_s = {} violates omega_max_rad_s > "
                             "omega_min_rad_s (= {})",
                             o.omega_max_rad_s, o.omega_min_rad_s));
   if (o.count < 3)
-    m.push_back(fmt::format("FrequencyGridOptions::count = {} violates count >= 3", o.count));
+    m.push_back(fmt::format("count = {} violates count >= 3", o.count));
   return m;
 }
 

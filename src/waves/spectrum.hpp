@@ -95,7 +95,7 @@ struct SpectrumParameters {
 /// Peak periods below this draw a unit-slip warning [s] (a peak period given in the wrong unit usually shows up as Tp below 2 s).
 inline constexpr double unit_slip_tp_s = 2.0;
 
-/// Errors: messages naming field, value and rule ("SpectrumParameters::hs_m = -1 violates
+/// Errors: messages naming field, value and rule ("hs_m = -1 violates
 /// 0 < hs_m < inf ..."); empty when the parameters are valid.
 [[nodiscard]] std::vector<std::string> validate(const SpectrumParameters& parameters);
 /// Warnings for valid but suspicious parameters (a peak period below unit_slip_tp_s, after

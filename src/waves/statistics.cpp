@@ -192,10 +192,10 @@ double quantile_complement(const Rayleigh& d, double q) { return d.sigma * std::
 std::vector<std::string> validate(const OrderStatistic& s) {
   std::vector<std::string> m;
   if (!(s.parent.sigma > 0.0) || !std::isfinite(s.parent.sigma))
-    m.push_back(fmt::format("OrderStatistic::parent.sigma = {} violates 0 < sigma < inf", s.parent.sigma));
-  if (s.k < 1) m.push_back(fmt::format("OrderStatistic::k = {} violates k >= 1", s.k));
+    m.push_back(fmt::format("parent.sigma = {} violates 0 < sigma < inf", s.parent.sigma));
+  if (s.k < 1) m.push_back(fmt::format("k = {} violates k >= 1", s.k));
   if (!(s.n >= s.k) || !std::isfinite(s.n))
-    m.push_back(fmt::format("OrderStatistic::n = {} violates n >= k (= {})", s.n, s.k));
+    m.push_back(fmt::format("n = {} violates n >= k (= {})", s.n, s.k));
   return m;
 }
 
@@ -292,9 +292,9 @@ Statistic parse_statistic(std::string_view text, const std::string& file, const 
 std::vector<std::string> validate(const StatisticSpec& spec) {
   std::vector<std::string> m;
   if (spec.statistic == Statistic::mpm_n && (!(spec.oscillations > 1.0) || !std::isfinite(spec.oscillations)))
-    m.push_back(fmt::format("StatisticSpec::oscillations = {} violates oscillations > 1 (mpm-n)", spec.oscillations));
+    m.push_back(fmt::format("oscillations = {} violates oscillations > 1 (mpm-n)", spec.oscillations));
   if (spec.statistic == Statistic::mpm_duration && (!(spec.duration_s > 0.0) || !std::isfinite(spec.duration_s)))
-    m.push_back(fmt::format("StatisticSpec::duration_s = {} violates duration_s > 0 (mpm-duration)", spec.duration_s));
+    m.push_back(fmt::format("duration_s = {} violates duration_s > 0 (mpm-duration)", spec.duration_s));
   return m;
 }
 

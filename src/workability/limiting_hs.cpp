@@ -24,9 +24,9 @@ const char* to_string(CellStatus s) {
 
 std::vector<std::string> validate(const LimitOptions& o) {
   std::vector<std::string> e;
-  if (!(o.hs_max_m > 0.0)) e.push_back(fmt::format("LimitOptions::hs_max_m = {} violates: > 0", o.hs_max_m));
-  if (o.grid_points < 20) e.push_back(fmt::format("LimitOptions::grid_points = {} violates: >= 20", o.grid_points));
-  if (!(o.hs_tolerance_m > 0.0)) e.push_back(fmt::format("LimitOptions::hs_tolerance_m = {} violates: > 0", o.hs_tolerance_m));
+  if (!(o.hs_max_m > 0.0)) e.push_back(fmt::format("hs_max_m = {} violates: > 0", o.hs_max_m));
+  if (o.grid_points < 20) e.push_back(fmt::format("grid_points = {} violates: >= 20", o.grid_points));
+  if (!(o.hs_tolerance_m > 0.0)) e.push_back(fmt::format("hs_tolerance_m = {} violates: > 0", o.hs_tolerance_m));
   for (const auto& m : waves::validate(o.spreading)) e.push_back(m);
   return e;
 }
@@ -110,9 +110,47 @@ double ratio_iteration(const std::function<double(double)>& value_at, double lim
 
 }  // namespace
 
+void LimitDiagnostics::add(const std::string& message) {
+  // Numbers vary from sea state to sea state, so the kind is the text up to its first digit;
+  // the first full message is kept as the example.
+  auto& entry = by_kind[message.substr(0, message.find_first_of("0123456789"))];
+  if (entry.first == 0) entry.second = message;
+  ++entry.first;
+}
+
+void LimitDiagnostics::merge(const LimitDiagnostics& other) {
+  for (const auto& [kind, entry] : other.by_kind) {
+    auto& mine = by_kind[kind];
+    if (mine.first == 0) mine.second = entry.second;
+    mine.first += entry.first;
+  }
+}
+
+namespace {
+
+class FunctionModel final : public SeaStateModel {
+ public:
+  explicit FunctionModel(std::function<std::optional<double>(const Criterion&, double, const waves::Spectrum&)> f)
+      : f_(std::move(f)) {}
+  std::optional<double> statistic(const Criterion& c, double heading, const waves::Spectrum& s,
+                                  std::vector<std::string>&) const override {
+    return f_(c, heading, s);
+  }
+
+ private:
+  std::function<std::optional<double>(const Criterion&, double, const waves::Spectrum&)> f_;
+};
+
+}  // namespace
+
+std::shared_ptr<const SeaStateModel> sea_state_model(
+    std::function<std::optional<double>(const Criterion&, double, const waves::Spectrum&)> statistic) {
+  return std::make_shared<FunctionModel>(std::move(statistic));
+}
+
 LimitTable limiting_hs(const response::RaoSet& raos, const operability::CriteriaSet& set,
                        const std::vector<double>& heading_rad, const std::vector<double>& period_s,
-                       const LimitOptions& options, const SeaStateResponse& nonlinear,
+                       const LimitOptions& options, const SeaStateModels& models,
                        const SeaStateRaos& sea_state_raos) {
   for (const auto& e : validate(options)) throw std::invalid_argument(e);
   if (raos.frequency_count() < 2) throw InputError(raos.source, "", "the RAO set needs at least two frequencies");
@@ -177,11 +215,18 @@ LimitTable limiting_hs(const response::RaoSet& raos, const operability::Criteria
       }
       for (std::size_t ip = 0; ip < np; ++ip) {
         const std::size_t k = table.index(ih, ip, ic);
+        // The first sea-state model that handles the criterion gives its statistic.
+        const SeaStateModel* model = nullptr;
+        std::vector<std::string> said;
+        for (const auto& m : models)
+          if (m && m->statistic(c, heading_rad[ih], waves::with_hs(unit_spectra[ip], 1.0), said)) {
+            model = m.get();
+            break;
+          }
         auto nonlinear_value = [&](double hs) -> std::optional<double> {
-          if (!nonlinear) return std::nullopt;
-          return nonlinear(c, heading_rad[ih], waves::with_hs(unit_spectra[ip], hs));
+          return model->statistic(c, heading_rad[ih], waves::with_hs(unit_spectra[ip], hs), said);
         };
-        if (nonlinear && nonlinear_value(1.0)) {
+        if (model != nullptr) {
           for (int which = 0; which < 2; ++which) {
             CellStatus st = CellStatus::ok;
             const double limit = which == 0 ? c.stop_limit : c.resume_limit;
@@ -190,13 +235,21 @@ LimitTable limiting_hs(const response::RaoSet& raos, const operability::Criteria
             (which == 0 ? table.stop_hs_m : table.resume_hs_m)[k] = hs;
             if (which == 0) table.status[k] = st;
           }
+          // One count per sea-state cell and kind of message, however often the search asked.
+          std::sort(said.begin(), said.end());
+          said.erase(std::unique(said.begin(), said.end(), [](const std::string& a, const std::string& b) {
+                       return a.substr(0, a.find_first_of("0123456789")) == b.substr(0, b.find_first_of("0123456789"));
+                     }), said.end());
+          for (const auto& m : said) table.diagnostics.add(m);
           continue;
         }
         if (linear && sea_state_raos) {
           // RAOs of the sea state: evaluate the criterion on them at this heading.
           auto value_at = [&](double hs) {
             const waves::Spectrum s = waves::with_hs(unit_spectra[ip], hs);
-            const response::RaoSet r = sea_state_raos(heading_rad[ih], s);
+            const SeaStateRaoResult result = sea_state_raos(heading_rad[ih], s);
+            for (const auto& m : result.messages) table.diagnostics.add(m);
+            const response::RaoSet& r = result.raos;
             std::size_t jb = r.heading_count();
             for (std::size_t b = 0; b < r.heading_count(); ++b)
               if (std::abs(r.heading_rad[b] - heading_rad[ih]) < 1e-6) jb = b;

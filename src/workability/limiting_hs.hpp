@@ -3,11 +3,13 @@
 //
 // Linear responses scale with Hs at a fixed spectral shape, so one evaluation at Hs = 1 m gives
 // the limit directly: Hs_lim = limit / statistic(Hs = 1 m). Responses that depend on the sea
-// state (nonlinear roll damping, the moonpool) come through a `SeaStateResponse` hook and are
+// state (nonlinear roll damping, the moonpool) come through sea-state models and RAOs and are
 // searched for by bisection on Hs, with a stated tolerance.
 #pragma once
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,18 +47,45 @@ struct LimitOptions {
 enum class CellStatus { ok, capped, not_evaluated };
 [[nodiscard]] const char* to_string(CellStatus s);
 
-/// A sea-state-dependent response: the criterion's statistic [SI] in the given sea state
-/// (heading, spectrum at its Hs), or std::nullopt when this hook does not handle the criterion
-/// (it is then treated as linear, or as not evaluated when it cannot be).
-using SeaStateResponse = std::function<std::optional<double>(const operability::Criterion&, double heading_rad,
-                                                             const waves::Spectrum&)>;
+/// Messages raised while the sea-state-dependent responses ran, by kind (the text up to its
+/// first digit): how many sea states gave one, and the first in full.
+struct LimitDiagnostics {
+  std::map<std::string, std::pair<int, std::string>> by_kind;
+  void add(const std::string& message);
+  void merge(const LimitDiagnostics& other);
+};
+
+/// A response whose statistic depends on the sea state, outside the linear RAOs: the moonpool
+/// water column now; dynamic positioning and moored vessels in the time domain join it as
+/// further models (docs/architecture.md, "Where new work goes"). The first model of a list that
+/// handles a criterion gives its statistic; its limit is then searched by bisection on Hs.
+class SeaStateModel {
+ public:
+  virtual ~SeaStateModel() = default;
+  /// The criterion's statistic [SI] in the sea state (heading, spectrum at its Hs), or
+  /// std::nullopt when this model does not handle the criterion. Messages (a fallback taken, a
+  /// device saturated) are appended to `messages`.
+  [[nodiscard]] virtual std::optional<double> statistic(const Criterion& criterion, double heading_rad,
+                                                        const waves::Spectrum& spectrum,
+                                                        std::vector<std::string>& messages) const = 0;
+};
+using SeaStateModels = std::vector<std::shared_ptr<const SeaStateModel>>;
+
+/// A model from a function (for tests and small adapters).
+[[nodiscard]] std::shared_ptr<const SeaStateModel> sea_state_model(
+    std::function<std::optional<double>(const Criterion&, double heading_rad, const waves::Spectrum&)> statistic);
 
 /// Sea-state-dependent RAOs (nonlinear roll damping, a U-tank): the RAO set linearised for the
-/// given sea state, containing `heading_rad` among its headings. With it, every linear RAO
-/// criterion is evaluated on the RAOs of the sea state, and its limit is found by the ratio
-/// iteration Hs_{n+1} = Hs_n * limit / value(Hs_n) (exact in one step for a linear response),
-/// with bisection as the fallback.
-using SeaStateRaos = std::function<response::RaoSet(double heading_rad, const waves::Spectrum&)>;
+/// given sea state, containing `heading_rad` among its headings, and the messages raised when it
+/// was computed (none when it came from a cache). With it, every linear RAO criterion is
+/// evaluated on the RAOs of the sea state, and its limit is found by the ratio iteration
+/// Hs_{n+1} = Hs_n * limit / value(Hs_n) (exact in one step for a linear response), with
+/// bisection as the fallback.
+struct SeaStateRaoResult {
+  response::RaoSet raos;
+  std::vector<std::string> messages;
+};
+using SeaStateRaos = std::function<SeaStateRaoResult(double heading_rad, const waves::Spectrum&)>;
 
 /// Limiting Hs per heading x period x criterion. Storage [(ih * np + ip) * nc + ic].
 struct LimitTable {
@@ -70,6 +99,8 @@ struct LimitTable {
   /// Fraction of the wave energy m0 outside the RAO frequency range, per period [-]: the part
   /// of the sea the responses do not see. Reported in notes when above 1 %.
   std::vector<double> energy_outside_raos;
+  /// What the sea-state-dependent responses said while the table was computed.
+  LimitDiagnostics diagnostics;
 
   [[nodiscard]] std::size_t index(std::size_t ih, std::size_t ip, std::size_t ic) const {
     return (ih * period_s.size() + ip) * criteria.size() + ic;
@@ -84,7 +115,7 @@ struct LimitTable {
 /// set's heading range (RAOs are interpolated linearly; no extrapolation).
 [[nodiscard]] LimitTable limiting_hs(const response::RaoSet& raos, const operability::CriteriaSet& set,
                                      const std::vector<double>& heading_rad, const std::vector<double>& period_s,
-                                     const LimitOptions& options = {}, const SeaStateResponse& nonlinear = {},
+                                     const LimitOptions& options = {}, const SeaStateModels& models = {},
                                      const SeaStateRaos& sea_state_raos = {});
 
 }  // namespace workability::operability

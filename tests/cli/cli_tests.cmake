@@ -115,3 +115,13 @@ file(WRITE ${BADC}/job_method.toml "name='bad'\ncriteria='unit.toml'\nheadings_d
 file(WRITE ${BADC}/job_month.toml "name='bad'\ncriteria='unit.toml'\nheadings_deg=[180]\n[[vessel]]\nname='v'\nfolder='${PROJECT_SOURCE_DIR}/vessels/dsv-80'\n[job]\nclimate='${NS}'\nhours=240\nstart_month=[1, 13]\n")
 workability_cli_error(study_job_method "job_method.toml: field job.method: expected exact, monte-carlo, both, replay or exact\\+replay, got 'fast'" study ${BADC}/job_method.toml)
 workability_cli_error(study_job_start_month "job_month.toml: field job.start_month: expected a month 1..12" study ${BADC}/job_month.toml)
+
+# A study vessel from a Capytaine database (the same reader as `raos --capytaine`).
+set(CAPYTAINE_BOX ${PROJECT_SOURCE_DIR}/../shared/data/hydro/capytaine-box-barge/box.nc)
+if(EXISTS ${CAPYTAINE_BOX})
+  file(WRITE ${BADC}/capytaine_study.toml "name='box'\ncriteria='${PROJECT_SOURCE_DIR}/criteria/sea21-bulk-carrier.toml'\nheadings_deg=[180, 90]\n[[vessel]]\nname='box'\ncapytaine='${CAPYTAINE_BOX}'\n[scatter]\nclimate='${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34'\n")
+  add_test(NAME cli.study_with_a_capytaine_vessel
+           COMMAND sh -c "${WK} -q study ${BADC}/capytaine_study.toml --out ${CLI_OUT}/study_capytaine && cat ${CLI_OUT}/study_capytaine/study_summary.csv && grep -c 'Capytaine database' ${CLI_OUT}/study_capytaine/notes.txt")
+  set_tests_properties(cli.study_with_a_capytaine_vessel PROPERTIES PASS_REGULAR_EXPRESSION
+    "\nbox,180,[0-9.]+,[^\n]*\nbox,90,[0-9.]+,[^\n]*\n1\n")
+endif()

@@ -303,7 +303,7 @@ TEST(StripTheoryOptions, DefaultsNeedOnlyTheGridsAndBadValuesAreNamed) {
   EXPECT_TRUE(validate(o).empty());
   o.omega_rad_s = {1.0, 0.5};
   ASSERT_FALSE(validate(o).empty());
-  EXPECT_EQ(validate(o).front(), "StripTheoryOptions::omega_rad_s[1] = 0.5 is not above the previous 1");
+  EXPECT_EQ(validate(o).front(), "omega_rad_s[1] = 0.5 is not above the previous 1");
 }
 
 }  // namespace

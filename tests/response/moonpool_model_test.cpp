@@ -30,9 +30,9 @@ TEST(Moonpool, ValidateNamesFieldValueAndRule) {
   m.kappa = 0.9;
   const auto problems = validate(m);
   ASSERT_EQ(problems.size(), 2u);
-  EXPECT_EQ(problems[0], "Moonpool::diameter_m = -1 violates diameter_m > 0 (circular)");
+  EXPECT_EQ(problems[0], "diameter_m = -1 violates diameter_m > 0 (circular)");
   EXPECT_EQ(problems[1],
-            "Moonpool::kappa = 0.9 violates 0.3 <= kappa <= 0.7 (piston-mode added-mass factor, about 0.41-0.48)");
+            "kappa = 0.9 violates 0.3 <= kappa <= 0.7 (piston-mode added-mass factor, about 0.41-0.48)");
   auto undamped = marin_moonpool();
   undamped.quadratic_loss_coefficient = 0.0;
   ASSERT_EQ(validate(undamped).size(), 1u);
@@ -140,13 +140,13 @@ TEST(MoonpoolReader, BadDataGivesOneLineNamingFileAndField) {
     return std::string("no error");
   };
   EXPECT_EQ(message("[moonpool]\nshape = \"circular\"\ndiameter_m = -6.0\nstation = 8\nkeel_draught_m = 4.4\n"),
-            "vessels/x/vessel.toml: field moonpool.diameter_m: Moonpool::diameter_m = -6 violates diameter_m > 0 "
+            "vessels/x/vessel.toml: field moonpool.diameter_m: diameter_m = -6 violates diameter_m > 0 "
             "(circular)");
   EXPECT_EQ(message("[moonpool]\nshape = \"round\"\ndiameter_m = 6.0\nstation = 8\nkeel_draught_m = 4.4\n"),
             "vessels/x/vessel.toml: field moonpool.shape: unknown shape 'round' (expected one of: circular, "
             "rectangular)");
   EXPECT_EQ(message("[moonpool]\nshape = \"circular\"\ndiameter_m = 6.0\nstation = 28\nkeel_draught_m = 4.4\n"),
-            "vessels/x/vessel.toml: field moonpool.station: Moonpool::station = 28 violates 0 <= station <= 20 (0 = "
+            "vessels/x/vessel.toml: field moonpool.station: station = 28 violates 0 <= station <= 20 (0 = "
             "AP, 20 = FP)");
   EXPECT_EQ(message("[moonpool]\nshape = \"circular\"\ndiameter_m = 6.0\nstation = 8\n"),
             "vessels/x/vessel.toml: field moonpool.keel_draught_m: missing (a number is required)");

@@ -39,7 +39,7 @@ TEST(TimeDomainOptions, ValidateNamesTheField) {
   o.samples_per_period = 4;
   const auto problems = validate(o);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0], "TimeDomainOptions::samples_per_period = 4 violates samples_per_period >= 8");
+  EXPECT_EQ(problems[0], "samples_per_period = 4 violates samples_per_period >= 8");
 }
 
 TEST(MoonpoolTimeDomain, WithoutQuadraticDampingEqualsTheLinearFrequencyDomainSolution) {

@@ -36,7 +36,7 @@ TEST(UTank, DefaultsAreInvalidAndTheMarinTankIsValid) {
   t.wing_tank_height_m = 1.0;
   const auto problems = tank::validate(t);
   ASSERT_EQ(problems.size(), 1u);
-  EXPECT_EQ(problems[0], "UTankGeometry::wing_tank_height_m = 1 violates wing_tank_height_m > fluid_height_m (= 1.5)");
+  EXPECT_EQ(problems[0], "wing_tank_height_m = 1 violates wing_tank_height_m > fluid_height_m (= 1.5)");
 }
 
 TEST(UTank, StaticGmLossEqualsTheFreeSurfaceClosedForm) {

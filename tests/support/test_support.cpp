@@ -36,7 +36,7 @@ std::string input_error_message(const std::function<void()>& f) {
   return "(no InputError)";
 }
 
-void check_or_update_validation_table(const std::string& name, const std::string& text) {
+void check_or_update_validation_table(const std::string& name, const std::string& text, double relative, double absolute) {
   const auto path = source_dir() / "docs/validation" / name;
   const char* update = std::getenv("WORKABILITY_UPDATE_VALIDATION");
   if (update != nullptr && std::string(update) == "1") {
@@ -53,7 +53,7 @@ void check_or_update_validation_table(const std::string& name, const std::string
       const auto& a = committed.rows[r].cells[c];
       const auto& b = computed.rows[r].cells[c];
       const auto x = csv::to_number(a), y = csv::to_number(b);
-      if (x && y) EXPECT_NEAR(*x, *y, 1e-6 * std::max(1.0, std::abs(*y))) << name << " row " << r + 1 << " column " << computed.header[c];
+      if (x && y) EXPECT_NEAR(*x, *y, relative * std::abs(*y) + absolute) << name << " row " << r + 1 << " column " << computed.header[c];
       else EXPECT_EQ(a, b) << name << " row " << r + 1 << " column " << computed.header[c];
     }
 }

@@ -23,9 +23,10 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
 
 /// A validation table under docs/validation/: with WORKABILITY_UPDATE_VALIDATION=1 it is
 /// (re)written from `text`; otherwise the committed file is compared with `text` cell by cell
-/// (numbers to a relative 1e-6, other cells exactly), so that the documentation cannot drift
-/// from the code.
-void check_or_update_validation_table(const std::string& name, const std::string& text);
+/// (numbers within relative |y| + absolute, other cells exactly), so that the documentation
+/// cannot drift from the code. A table whose .md states another tolerance passes it here.
+void check_or_update_validation_table(const std::string& name, const std::string& text, double relative = 1e-6,
+                                      double absolute = 1e-12);
 
 }  // namespace workability::test
 

@@ -131,7 +131,7 @@ TEST(Spreading, ImpossibleRequestsAreInputErrors) {
   EXPECT_THROW((void)direction_weights({}, 0.0, std::vector<double>{}), InputError);
   EXPECT_THROW((void)direction_weights({}, 0.5, std::vector<double>{1.0}), InputError);
   EXPECT_EQ(validate(Spreading{SpreadingKind::cos_2s, -1.0}).at(0),
-            "Spreading::exponent = -1 violates 0 < exponent < inf (cos-2s spreading)");
+            "exponent = -1 violates 0 < exponent < inf (cos-2s spreading)");
   EXPECT_TRUE(validate(Spreading{}).empty());
   for (auto k : {SpreadingKind::long_crested, SpreadingKind::cos_2s, SpreadingKind::cos_n})
     EXPECT_EQ(parse_spreading_kind(to_string(k), "f", "w"), k);

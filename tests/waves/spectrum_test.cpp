@@ -154,10 +154,10 @@ TEST(SpectrumParameters, BadValuesAreNamedWithTheRule) {
   p.gamma = 0.8;
   const auto m = validate(p);
   ASSERT_EQ(m.size(), 3u);
-  EXPECT_EQ(m[0], "SpectrumParameters::hs_m = 0 violates 0 < hs_m < inf (significant wave height in m)");
-  EXPECT_EQ(m[1], "SpectrumParameters::period_s = -3 (tp) violates 0 < period_s < inf (a wave period in s)");
+  EXPECT_EQ(m[0], "hs_m = 0 violates 0 < hs_m < inf (significant wave height in m)");
+  EXPECT_EQ(m[1], "period_s = -3 (tp) violates 0 < period_s < inf (a wave period in s)");
   EXPECT_EQ(m[2],
-            "SpectrumParameters::gamma = 0.8 violates 1 <= gamma <= 7 (the DNV-RP-C205 range of the JONSWAP peak "
+            "gamma = 0.8 violates 1 <= gamma <= 7 (the DNV-RP-C205 range of the JONSWAP peak "
             "enhancement factor)");
   p = SpectrumParameters{};
   p.hs_m = -1.0;
@@ -166,7 +166,7 @@ TEST(SpectrumParameters, BadValuesAreNamedWithTheRule) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "criteria/dsv.toml: SpectrumParameters::hs_m = -1 violates 0 < hs_m < inf (significant wave height "
+                 "criteria/dsv.toml: hs_m = -1 violates 0 < hs_m < inf (significant wave height "
                  "in m)");
   }
   // A peak period below 2 s is valid but draws the unit-slip warning, also when given as Tz.
@@ -176,7 +176,7 @@ TEST(SpectrumParameters, BadValuesAreNamedWithTheRule) {
   EXPECT_TRUE(validate(p).empty());
   ASSERT_EQ(warnings(p).size(), 1u);
   EXPECT_EQ(warnings(p)[0],
-            "SpectrumParameters::period_s = 0.6 (tp) gives a peak period of 0.6 s, below 2 s: a classic unit slip "
+            "period_s = 0.6 (tp) gives a peak period of 0.6 s, below 2 s: a classic unit slip "
             "(a frequency given where a period in seconds is expected?)");
   p.period_s = 1.5;
   p.period_kind = PeriodKind::tz;  // Tp = 1.5 / 0.7777 = 1.93 s
@@ -222,7 +222,7 @@ TEST(FrequencyGrid, IsGeometricBetweenItsEnds) {
   EXPECT_TRUE(validate(FrequencyGridOptions{}).empty());
   EXPECT_THROW((void)frequency_grid({1.0, 0.5, 10}), InputError);
   EXPECT_THROW((void)frequency_grid({0.0, 5.0, 10}), InputError);
-  EXPECT_EQ(validate(FrequencyGridOptions{0.1, 15.0, 2}).at(0), "FrequencyGridOptions::count = 2 violates count >= 3");
+  EXPECT_EQ(validate(FrequencyGridOptions{0.1, 15.0, 2}).at(0), "count = 2 violates count >= 3");
 }
 
 TEST(Spectrum, ExactNormalisationGivesM0OfHsSquaredOver16ForAnyGamma) {

@@ -232,7 +232,7 @@ TEST(OrderStatistic, ConfidenceBandBracketsTheMode) {
   EXPECT_NEAR(cdf(s, band.upper), 0.95, 1e-12);
   // Lower-ranked maxima are smaller.
   EXPECT_LT(mode(OrderStatistic{Rayleigh{1.0}, 2000.0, 5}), band.mode);
-  EXPECT_EQ(validate(OrderStatistic{Rayleigh{1.0}, 3.0, 5}).at(0), "OrderStatistic::n = 3 violates n >= k (= 5)");
+  EXPECT_EQ(validate(OrderStatistic{Rayleigh{1.0}, 3.0, 5}).at(0), "n = 3 violates n >= k (= 5)");
   EXPECT_THROW((void)confidence_band(s, 0.9, 0.1), std::invalid_argument);
   EXPECT_THROW((void)pdf(OrderStatistic{Rayleigh{-1.0}, 10.0, 1}, 1.0), std::invalid_argument);
 }
@@ -251,9 +251,9 @@ TEST(Statistic, NamesRoundTripAndSpecsAreValidated) {
   }
   EXPECT_TRUE(validate(StatisticSpec{}).empty());
   EXPECT_EQ(validate(StatisticSpec{Statistic::mpm_n, 0.5, 1.0}).at(0),
-            "StatisticSpec::oscillations = 0.5 violates oscillations > 1 (mpm-n)");
+            "oscillations = 0.5 violates oscillations > 1 (mpm-n)");
   EXPECT_EQ(validate(StatisticSpec{Statistic::mpm_duration, 1000.0, -3.0}).at(0),
-            "StatisticSpec::duration_s = -3 violates duration_s > 0 (mpm-duration)");
+            "duration_s = -3 violates duration_s > 0 (mpm-duration)");
   EXPECT_TRUE(validate(StatisticSpec{Statistic::significant, 0.0, 0.0}).empty());
   const SpectralMoments m{9.0, 1.0, 1.0, 1.0};
   EXPECT_DOUBLE_EQ(statistic_value({Statistic::rms}, m), 3.0);

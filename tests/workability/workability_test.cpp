@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <numbers>
 
@@ -96,12 +98,12 @@ TEST(LimitingHs, SeaStateDependentResponsesAreFoundBySearch) {
   hydro::ComplexVector6 x = hydro::ComplexVector6::Zero();
   x(3) = 0.01;
   auto set = one_criterion("response = 'roll'\nstatistic = 'significant'\nstop = 1.0\nunit = 'rad'\n");
-  SeaStateResponse hook = [](const operability::Criterion&, double, const waves::Spectrum& s) -> std::optional<double> {
+  const auto hook = sea_state_model([](const operability::Criterion&, double, const waves::Spectrum& s) -> std::optional<double> {
     return 0.1 * s.hs_m + 0.05 * s.hs_m * s.hs_m;
-  };
+  });
   LimitOptions o;
   o.hs_tolerance_m = 1e-6;
-  const auto t = limiting_hs(constant_raos(x), set, {pi / 2}, {8.0}, o, hook);
+  const auto t = limiting_hs(constant_raos(x), set, {pi / 2}, {8.0}, o, {hook});
   const double exact = (-0.1 + std::sqrt(0.01 + 4 * 0.05 * 1.0)) / (2 * 0.05);
   EXPECT_NEAR(t.stop_hs_m[0], exact, 2e-6);
   EXPECT_EQ(t.status[0], CellStatus::ok);
@@ -193,7 +195,7 @@ TEST(LimitingHs, SeaStateDependentRaosAreFoundByRatioIteration) {
   SeaStateRaos provider = [&](double, const waves::Spectrum& s) {
     response::RaoSet r = base;
     for (auto& v : r.rao) v *= 1.0 / (1.0 + 0.2 * s.hs_m);
-    return r;
+    return SeaStateRaoResult{r, {fmt::format("damping raised at Hs {} m", s.hs_m)}};
   };
   LimitOptions o;
   o.hs_tolerance_m = 1e-7;
@@ -203,4 +205,8 @@ TEST(LimitingHs, SeaStateDependentRaosAreFoundByRatioIteration) {
   const double exact = 0.08 / (per_hs - 0.2 * 0.08);
   EXPECT_NEAR(t.stop_hs_m[0], exact, 1e-5);
   EXPECT_GT(t.stop_hs_m[0], linear.stop_hs_m[0]);
+  // The provider's messages come back with the table, counted by kind.
+  ASSERT_EQ(t.diagnostics.by_kind.size(), 1u);
+  EXPECT_GT(t.diagnostics.by_kind.begin()->second.first, 1);
+  EXPECT_EQ(t.diagnostics.by_kind.begin()->second.second.rfind("damping raised at Hs ", 0), 0u);
 }

@@ -251,7 +251,7 @@ HydroDB read_capytaine(const std::string& path) {
   if (f.has("forward_speed") && f.scalar("forward_speed") != 0.0)
     throw InputError(path, "variable forward_speed", "only zero forward speed is supported");
   db.provenance.source = path;
-  db.provenance.reader = "capytaine";
+  db.provenance.origin = DatabaseOrigin::capytaine;
   db.provenance.notes = "excitation = conj(" + excitation_source + ") (e^{-iwt} -> e^{+iwt}); A(i, j) = added_mass[omega, j, i]" +
                         extras + "; moments about Capytaine's rotation centre (not recorded in the file; taken as the origin)";
   return db;

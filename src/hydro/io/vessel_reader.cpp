@@ -120,6 +120,7 @@ VesselModel read_vessel(const std::string& folder) {
                    "bilge_keels", "anti_roll_tank", "moonpool", "roll_damping"});
   VesselModel v;
   v.folder = folder;
+  v.manifest = std::make_shared<const TomlTable>(root);
   v.name = root.string("name");
 
   const TomlTable dims = root.table("main_dimensions");

@@ -509,7 +509,7 @@ HydroDB read_wamit(const std::string& prefix, const WamitReadOptions& options) {
   if (drift) db.mean_drift = read_wamit_mean_drift(path9, db.omega_rad_s, db.heading_rad, rho, g, L, c.input_is_period);
 
   db.provenance.source = prefix;
-  db.provenance.reader = "wamit";
+  db.provenance.origin = DatabaseOrigin::wamit;
   db.provenance.notes = fmt::format(
       "WAMIT non-dimensional .1 .3 .hst scaled with rho = {} kg/m^3, g = {} m/s^2, ULEN = {} m; {}; .frc form {}{}", rho, g, L,
       c.notes, options.read_frc ? std::to_string(frc.form) : std::string("not read"),

@@ -326,7 +326,7 @@ double first_irregular_frequency(const panel::HullMesh& mesh, double draught_m, 
 
 HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOptions& options) {
   const std::string where = vessel.folder.empty() ? vessel.name : vessel.folder;
-  if (const auto errors = validate(options); !errors.empty()) throw InputError(where, "panel method options", errors.front());
+  throw_if_invalid(validate(options), where, "panel method options");
   const HullMesh mesh = port_half_mesh(vessel, options.panel_size_m, options.waterline_refinement);
   if (mesh.panels.empty()) throw InputError(where, "hull.sections", "no immersed section to panel");
   const double w_irr = first_irregular_frequency(mesh, vessel.draught_m, options.g_m_s2);
@@ -406,7 +406,7 @@ HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOption
   db.rho_kg_m3 = options.rho_kg_m3;
   db.g_m_s2 = options.g_m_s2;
   db.provenance.source = "panel method: " + where;
-  db.provenance.reader = "panel-method";
+  db.provenance.origin = DatabaseOrigin::panel_method;
   db.provenance.notes = fmt::format(
       "3-D panel method (constant sources, deep water, zero speed) on {} panels per half hull of about {:g} m; "
       "mesh volume {:.1f} m^3 (sections {:.1f} m^3); first irregular frequency about {:.3f} rad/s ({}); mass and "

@@ -145,31 +145,31 @@ double lamb_k1(double a, double b) {
 
 std::vector<std::string> validate(const StripTheoryOptions& o) {
   std::vector<std::string> m;
-  if (o.omega_rad_s.empty()) m.push_back("StripTheoryOptions::omega_rad_s is empty (give at least one frequency)");
+  if (o.omega_rad_s.empty()) m.push_back("omega_rad_s is empty (give at least one frequency)");
   for (std::size_t i = 0; i < o.omega_rad_s.size(); ++i) {
     if (!(o.omega_rad_s[i] > 0.0) || !std::isfinite(o.omega_rad_s[i]))
-      m.push_back(fmt::format("StripTheoryOptions::omega_rad_s[{}] = {} violates 0 < omega < inf", i, o.omega_rad_s[i]));
+      m.push_back(fmt::format("omega_rad_s[{}] = {} violates 0 < omega < inf", i, o.omega_rad_s[i]));
     if (i > 0 && !(o.omega_rad_s[i] > o.omega_rad_s[i - 1]))
-      m.push_back(fmt::format("StripTheoryOptions::omega_rad_s[{}] = {} is not above the previous {}", i,
+      m.push_back(fmt::format("omega_rad_s[{}] = {} is not above the previous {}", i,
                               o.omega_rad_s[i], o.omega_rad_s[i - 1]));
   }
-  if (o.heading_rad.empty()) m.push_back("StripTheoryOptions::heading_rad is empty (give at least one direction)");
+  if (o.heading_rad.empty()) m.push_back("heading_rad is empty (give at least one direction)");
   for (std::size_t i = 0; i < o.heading_rad.size(); ++i) {
     if (!std::isfinite(o.heading_rad[i]))
-      m.push_back(fmt::format("StripTheoryOptions::heading_rad[{}] is not finite", i));
+      m.push_back(fmt::format("heading_rad[{}] is not finite", i));
     if (i > 0 && !(o.heading_rad[i] > o.heading_rad[i - 1]))
-      m.push_back(fmt::format("StripTheoryOptions::heading_rad[{}] = {} is not above the previous {}", i,
+      m.push_back(fmt::format("heading_rad[{}] = {} is not above the previous {}", i,
                               o.heading_rad[i], o.heading_rad[i - 1]));
   }
-  if (!(o.rho_kg_m3 > 0.0)) m.push_back(fmt::format("StripTheoryOptions::rho_kg_m3 = {} violates rho > 0", o.rho_kg_m3));
-  if (!(o.g_m_s2 > 0.0)) m.push_back(fmt::format("StripTheoryOptions::g_m_s2 = {} violates g > 0", o.g_m_s2));
+  if (!(o.rho_kg_m3 > 0.0)) m.push_back(fmt::format("rho_kg_m3 = {} violates rho > 0", o.rho_kg_m3));
+  if (!(o.g_m_s2 > 0.0)) m.push_back(fmt::format("g_m_s2 = {} violates g > 0", o.g_m_s2));
   if (o.panels_per_half_section < 4)
-    m.push_back(fmt::format("StripTheoryOptions::panels_per_half_section = {} violates >= 4", o.panels_per_half_section));
+    m.push_back(fmt::format("panels_per_half_section = {} violates >= 4", o.panels_per_half_section));
   if (o.gauss_points < 1 || o.gauss_points > 4)
-    m.push_back(fmt::format("StripTheoryOptions::gauss_points = {} violates 1 <= gauss_points <= 4", o.gauss_points));
+    m.push_back(fmt::format("gauss_points = {} violates 1 <= gauss_points <= 4", o.gauss_points));
   if (o.haskind_directions < 8)
-    m.push_back(fmt::format("StripTheoryOptions::haskind_directions = {} violates >= 8", o.haskind_directions));
-  if (o.threads < 0) m.push_back(fmt::format("StripTheoryOptions::threads = {} violates threads >= 0", o.threads));
+    m.push_back(fmt::format("haskind_directions = {} violates >= 8", o.haskind_directions));
+  if (o.threads < 0) m.push_back(fmt::format("threads = {} violates threads >= 0", o.threads));
   return m;
 }
 
@@ -252,7 +252,7 @@ MassProperties mass_properties(const VesselModel& v, const StripTheoryOptions& o
   StripTheoryOptions checked = o;
   checked.omega_rad_s = {1.0};
   checked.heading_rad = {0.0};
-  if (auto msgs = validate(checked); !msgs.empty()) throw InputError("StripTheoryOptions", "", msgs.front());
+  if (auto msgs = validate(checked); !msgs.empty()) throw std::invalid_argument("strip theory options: " + msgs.front());
   const auto strips = build_strips(v, o.panels_per_half_section, o.gauss_points);
   std::vector<double> xs;
   for (const auto& s : strips) xs.push_back(s.x);
@@ -261,7 +261,7 @@ MassProperties mass_properties(const VesselModel& v, const StripTheoryOptions& o
 
 HydroDB strip_theory_database(const VesselModel& v, const StripTheoryOptions& o) {
   using namespace std::complex_literals;
-  if (auto msgs = validate(o); !msgs.empty()) throw InputError("StripTheoryOptions", "", msgs.front());
+  if (auto msgs = validate(o); !msgs.empty()) throw std::invalid_argument("strip theory options: " + msgs.front());
   const double rho = o.rho_kg_m3, g = o.g_m_s2;
   const auto strips = build_strips(v, o.panels_per_half_section, o.gauss_points);
   std::vector<double> xs;
@@ -366,7 +366,7 @@ HydroDB strip_theory_database(const VesselModel& v, const StripTheoryOptions& o)
   for (const auto& s : strips)
     if (s.solver) k_irr = std::min(k_irr, strip::irregular_wave_number(s.solver->contour()));
   db.provenance.source = "strip theory: " + (v.folder.empty() ? v.name : v.folder);
-  db.provenance.reader = "strip-theory";
+  db.provenance.origin = DatabaseOrigin::strip_theory;
   db.provenance.notes = fmt::format(
       "Frank close-fit, {} panels per half section, deep water, zero speed; {} stations; "
       "damping {}; surge: Lamb k1 = {:.4f}, Froude-Krylov x (1 + k1), B11 by Haskind; GM {:.3f} m, GM_L {:.1f} m, "

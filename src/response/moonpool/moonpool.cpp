@@ -26,7 +26,7 @@ std::optional<MoonpoolShape> parse_moonpool_shape(const std::string& text) {
 std::vector<std::string> validate(const Moonpool& m) {
   std::vector<std::string> out;
   auto rule = [&out](const char* field, double value, const char* text) {
-    out.push_back(fmt::format("Moonpool::{} = {} violates {}", field, value, text));
+    out.push_back(fmt::format("{} = {} violates {}", field, value, text));
   };
   auto finite = [](double v) { return std::isfinite(v); };
   if (m.shape == MoonpoolShape::circular) {

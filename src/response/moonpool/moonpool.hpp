@@ -68,7 +68,7 @@ struct Moonpool {
   double linear_damping_ratio = 0.0;
 };
 
-/// Messages "Moonpool::field = value violates rule"; empty when the moonpool is valid.
+/// Messages "field = value violates rule"; empty when the moonpool is valid.
 [[nodiscard]] std::vector<std::string> validate(const Moonpool& moonpool);
 
 /// Area of the keel opening A [m^2] (the column has constant section).

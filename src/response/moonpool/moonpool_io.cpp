@@ -48,11 +48,9 @@ Moonpool read_moonpool_table(const TomlTable& t, std::optional<double> default_k
 
   const auto problems = validate(m);
   if (!problems.empty()) {
-    // validate() says "Moonpool::<field> = ...": name the same field as the file spells it.
+    // validate() says "<field> = ...": name the same field as the file spells it.
     const std::string& message = problems.front();
-    const auto begin = message.find("::") + 2;
-    const auto end = message.find(' ', begin);
-    throw InputError(t.file(), "field " + t.field(message.substr(begin, end - begin)), message);
+    throw InputError(t.file(), "field " + t.field(message.substr(0, message.find(' '))), message);
   }
   return m;
 }

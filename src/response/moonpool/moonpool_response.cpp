@@ -33,7 +33,7 @@ MoonpoolResponse compute_moonpool_response(const Moonpool& moonpool, double lpp_
     throw std::invalid_argument(problems.front());
   if (options.amplitudes_m.empty() || !std::is_sorted(options.amplitudes_m.begin(), options.amplitudes_m.end()) ||
       !(options.amplitudes_m.front() > 0.0))
-    throw std::invalid_argument("MoonpoolResponseOptions::amplitudes_m must be ascending and > 0");
+    throw std::invalid_argument("amplitudes_m must be ascending and > 0");
   if (ship.omega_rad_s.empty() || ship.heading_rad.empty() ||
       ship.rao.size() != ship.omega_rad_s.size() * ship.heading_rad.size())
     throw std::invalid_argument(fmt::format("RaoSet {}: expected nw * nb = {} RAOs, got {}", ship.source,
@@ -46,7 +46,7 @@ MoonpoolResponse compute_moonpool_response(const Moonpool& moonpool, double lpp_
   for (const double w : out.omega_rad_s)
     if (!(w >= ship.omega_rad_s.front() * (1.0 - 1e-9) && w <= ship.omega_rad_s.back() * (1.0 + 1e-9)))
       throw std::invalid_argument(fmt::format(
-          "MoonpoolResponseOptions::omega_rad_s = {} is outside the ship RAOs' range {}..{} rad/s (period {:.3f} s)", w,
+          "omega_rad_s = {} is outside the ship RAOs' range {}..{} rad/s (period {:.3f} s)", w,
           ship.omega_rad_s.front(), ship.omega_rad_s.back(), 2.0 * std::numbers::pi / w));
   std::vector<std::size_t> ship_heading;
   const auto& wanted = options.heading_rad.empty() ? ship.heading_rad : options.heading_rad;
@@ -55,7 +55,7 @@ MoonpoolResponse compute_moonpool_response(const Moonpool& moonpool, double lpp_
     for (std::size_t j = 0; j < ship.heading_rad.size(); ++j)
       if (std::abs(std::remainder(ship.heading_rad[j] - b, 2.0 * std::numbers::pi)) < 1e-6) found = j;
     if (found == ship.heading_rad.size())
-      throw std::invalid_argument(fmt::format("MoonpoolResponseOptions::heading_rad: {} deg is not a heading of the "
+      throw std::invalid_argument(fmt::format("heading_rad: {} deg is not a heading of the "
                                               "ship RAOs ({})",
                                               b * 180.0 / std::numbers::pi, ship.source));
     ship_heading.push_back(found);

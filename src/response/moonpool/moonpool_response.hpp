@@ -100,7 +100,7 @@ struct RelativeMotionStatistics {
                                                                   const waves::Spectrum& spectrum);
 
 /// The same by heading [rad] (one of response.heading_rad within 1e-6 rad, modulo 2 pi; else
-/// std::invalid_argument): the shape of workability's SeaStateResponse hook,
+/// std::invalid_argument): what workability's moonpool model (workability/sea_state_models.hpp) answers,
 ///   [&](criterion, beta, spectrum) { return mpm_in_oscillations(
 ///       relative_motion_statistics_at(response, beta, spectrum).moments, 1000); }
 [[nodiscard]] RelativeMotionStatistics relative_motion_statistics_at(const MoonpoolResponse& response,

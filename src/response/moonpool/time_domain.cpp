@@ -113,7 +113,7 @@ TimeDomainWorkspace::~TimeDomainWorkspace() = default;
 std::vector<std::string> validate(const TimeDomainOptions& o) {
   std::vector<std::string> out;
   auto rule = [&out](const char* field, double value, const std::string& text) {
-    out.push_back(fmt::format("TimeDomainOptions::{} = {} violates {}", field, value, text));
+    out.push_back(fmt::format("{} = {} violates {}", field, value, text));
   };
   if (!(o.relative_tolerance > 0.0 && o.relative_tolerance < 1e-2))
     rule("relative_tolerance", o.relative_tolerance, "0 < relative_tolerance < 1e-2");

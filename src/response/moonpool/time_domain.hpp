@@ -58,7 +58,7 @@ struct TimeDomainOptions {
   /// Keep the sampled h(t) of the last average_periods periods in the result.
   bool keep_samples = false;
 };
-/// Messages "TimeDomainOptions::field = value violates rule"; empty when valid.
+/// Messages "field = value violates rule"; empty when valid.
 [[nodiscard]] std::vector<std::string> validate(const TimeDomainOptions& options);
 
 enum class Termination { periodic, not_periodic, column_emptied, solver_failure };

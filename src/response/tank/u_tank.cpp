@@ -11,7 +11,7 @@ std::vector<std::string> validate(const UTankGeometry& t) {
   std::vector<std::string> problems;
   auto positive = [&](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v))
-      problems.push_back(fmt::format("UTankGeometry::{} = {} violates {} > 0", name, v, name));
+      problems.push_back(fmt::format("{} = {} violates {} > 0", name, v, name));
   };
   positive(t.wing_tank_width_m, "wing_tank_width_m");
   positive(t.tank_length_m, "tank_length_m");
@@ -20,16 +20,16 @@ std::vector<std::string> validate(const UTankGeometry& t) {
   positive(t.fluid_height_m, "fluid_height_m");
   positive(t.fluid_density_kg_m3, "fluid_density_kg_m3");
   if (!(t.linear_loss_mu_1_s >= 0.0))
-    problems.push_back(fmt::format("UTankGeometry::linear_loss_mu_1_s = {} violates >= 0", t.linear_loss_mu_1_s));
+    problems.push_back(fmt::format("linear_loss_mu_1_s = {} violates >= 0", t.linear_loss_mu_1_s));
   if (!(t.quadratic_loss_coefficient >= 0.0))
     problems.push_back(
-        fmt::format("UTankGeometry::quadratic_loss_coefficient = {} violates >= 0", t.quadratic_loss_coefficient));
+        fmt::format("quadratic_loss_coefficient = {} violates >= 0", t.quadratic_loss_coefficient));
   if (!(t.wing_tank_height_m > t.fluid_height_m))
-    problems.push_back(fmt::format("UTankGeometry::wing_tank_height_m = {} violates wing_tank_height_m > "
+    problems.push_back(fmt::format("wing_tank_height_m = {} violates wing_tank_height_m > "
                                    "fluid_height_m (= {})",
                                    t.wing_tank_height_m, t.fluid_height_m));
   if (!(t.centre_distance_m > t.wing_tank_width_m))
-    problems.push_back(fmt::format("UTankGeometry::centre_distance_m = {} violates centre_distance_m > "
+    problems.push_back(fmt::format("centre_distance_m = {} violates centre_distance_m > "
                                    "wing_tank_width_m (= {})",
                                    t.centre_distance_m, t.wing_tank_width_m));
   return problems;

@@ -115,7 +115,7 @@ CriteriaSet parse_criteria(const std::string& text, const std::string& path) {
     c.statistic.statistic = waves::parse_statistic(t.string("statistic"), path, where + ", field statistic");
     if (auto n = t.optional_number("oscillations")) c.statistic.oscillations = *n;
     if (auto d = t.optional_number("duration_h")) c.statistic.duration_s = *d * 3600.0;
-    for (const auto& e : waves::validate(c.statistic)) throw InputError(path, where, e);
+    throw_if_invalid(waves::validate(c.statistic), path, where);
     c.unit = t.string("unit");
     c.unit_to_si = unit_factor(dimension_of(c.response, found->dof), c.unit, path, where + ", field unit");
     const double stop = t.number("stop");

@@ -45,8 +45,11 @@ double non_negative(const TomlTable& t, const char* key, double fallback) {
 }  // namespace
 
 RollDevices read_roll_devices(const std::string& folder) {
-  const std::string path = (std::filesystem::path(folder) / "vessel.toml").string();
-  const TomlTable root = TomlTable::read_file(path);
+  return read_roll_devices(TomlTable::read_file((std::filesystem::path(folder) / "vessel.toml").string()));
+}
+
+RollDevices read_roll_devices(const TomlTable& root) {
+  const std::string& path = root.file();
   RollDevices d;
   d.file = path;
   if (auto bk = root.optional_table("bilge_keels")) {
@@ -68,7 +71,7 @@ RollDevices read_roll_devices(const std::string& folder) {
     g.linear_loss_mu_1_s = non_negative(*t, "linear_loss_mu_1_s", 0.0);
     g.quadratic_loss_coefficient = non_negative(*t, "quadratic_loss_coefficient", 0.0);
     d.tank_duct_centre_above_keel_m = non_negative(*t, "duct_centre_above_keel_m", 0.0);
-    for (const auto& problem : tank::validate(g)) throw InputError(path, "anti_roll_tank", problem);
+    throw_if_invalid(tank::validate(g), path, "anti_roll_tank");
     d.tank = g;
   }
   if (auto r = root.optional_table("roll_damping")) {

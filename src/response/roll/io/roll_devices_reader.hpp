@@ -4,6 +4,8 @@
 // optional; unknown keys are an InputError naming the file and the field.
 #pragma once
 
+#include "core/toml_file.hpp"
+
 #include <optional>
 #include <string>
 
@@ -43,5 +45,7 @@ struct RollDevices {
 
 /// Reads <folder>/vessel.toml. Throws InputError for a bad or unknown field.
 [[nodiscard]] RollDevices read_roll_devices(const std::string& folder);
+/// The same from vessel.toml already parsed (hydro::VesselModel::manifest).
+[[nodiscard]] RollDevices read_roll_devices(const TomlTable& manifest);
 
 }  // namespace workability::response::roll
