@@ -20,7 +20,8 @@ Case marin_case() {
   const auto c = climate::read_climate(std::string(WORKABILITY_SOURCE_DIR) + "/climates/northsea-marin1986");
   Case k{climate::stationary_process(c.require_chain()), climate::stationary_distribution(c.require_chain().transition), {}};
   k.job.work_h = 240.0;
-  jobs::parse_penalty("lost-work:24", "bench", k.job);
+  k.job.penalty = jobs::Penalty::lost_work;
+  k.job.penalty_h = 24.0;
   for (int s = 0; s < 8; ++s) {
     k.job.stop_workable.push_back(s < 3);
     k.job.resume_workable.push_back(s < 3);

@@ -96,8 +96,8 @@ void run_jobs(const JobsOptions& o, const workability::Progress& progress) {
   using namespace workability;
   const climate::Climate c = climate::read_climate(o.climate);
   jobs::JobRequest request;
-  request.methods = jobs::parse_job_methods(o.method, "--method");
-  request.start_months = jobs::parse_start_months(o.start_month, "--start-month");
+  request.methods = jobs::parse_job_methods(o.method, "--method", "");
+  request.start_months = jobs::parse_start_months(o.start_month, "--start-month", "");
   if (o.start_state && *o.start_state == 0)
     throw InputError("--start-state", "", "states are numbered from 1; leave the option out for the stationary start");
   request.start_state = o.start_state.value_or(0);
@@ -112,7 +112,9 @@ void run_jobs(const JobsOptions& o, const workability::Progress& progress) {
   const jobs::JobWeather weather = weather_for(o, c, replay, !request.start_months.empty());
   jobs::JobModel job;
   job.work_h = o.job_hours;
-  jobs::parse_penalty(o.penalty, "--penalty", job);
+  const auto penalty = jobs::parse_penalty(o.penalty, "--penalty", "");
+  job.penalty = penalty.kind;
+  job.penalty_h = penalty.hours;
   job = jobs::job_on_weather(job, weather, job.penalty_h > 0 ? "--penalty" : "--job-hours");
   const auto runs = jobs::run_job(job, weather, request, progress, c.folder + "/climate.toml");
 

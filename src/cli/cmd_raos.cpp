@@ -75,9 +75,7 @@ void run_raos(const RaosOptions& o, const workability::Progress& progress) {
     spec.name = o.vessel;
     spec.path = o.vessel;
     if (!o.hydrodynamics.empty()) {
-      spec.hydrodynamics = hydro::parse_hydrodynamic_method(o.hydrodynamics);
-      if (!spec.hydrodynamics)
-        throw InputError("--hydrodynamics", "", fmt::format("expected strip-theory or panel-method, got \"{}\"", o.hydrodynamics));
+      spec.hydrodynamics = hydro::parse_hydrodynamic_method(o.hydrodynamics, "--hydrodynamics", "");
     }
     progress.say("raos: hydrodynamics from the hull sections ...");
     const auto responses = study::vessel_responses(spec, headings, false);

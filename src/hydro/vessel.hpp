@@ -59,7 +59,9 @@ enum class HydrodynamicMethod {
 };
 [[nodiscard]] const char* to_string(HydrodynamicMethod m);  ///< "strip-theory", "panel-method"
 /// Parses "strip-theory" or "panel-method"; std::nullopt for anything else.
-[[nodiscard]] std::optional<HydrodynamicMethod> parse_hydrodynamic_method(const std::string& text);
+/// "strip-theory" or "panel-method"; InputError(file, where) otherwise.
+[[nodiscard]] HydrodynamicMethod parse_hydrodynamic_method(const std::string& text, const std::string& file,
+                                                           const std::string& where);
 
 struct HydrodynamicsSettings {
   HydrodynamicMethod method = HydrodynamicMethod::strip_theory;

@@ -1,5 +1,9 @@
 #include "hydro/vessel_database.hpp"
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
 #include "hydro/panel/panel_method.hpp"
 #include "hydro/strip/strip_theory.hpp"
 
@@ -9,10 +13,10 @@ const char* to_string(HydrodynamicMethod m) {
   return m == HydrodynamicMethod::panel_method ? "panel-method" : "strip-theory";
 }
 
-std::optional<HydrodynamicMethod> parse_hydrodynamic_method(const std::string& text) {
+HydrodynamicMethod parse_hydrodynamic_method(const std::string& text, const std::string& file, const std::string& where) {
   if (text == "strip-theory") return HydrodynamicMethod::strip_theory;
   if (text == "panel-method") return HydrodynamicMethod::panel_method;
-  return std::nullopt;
+  throw InputError(file, where, fmt::format("expected \"strip-theory\" or \"panel-method\", got \"{}\"", text));
 }
 
 HydroDB vessel_database(const VesselModel& vessel, const DatabaseRequest& request) {

@@ -50,20 +50,17 @@ std::vector<std::string> validate(const JobModel& job, double time_step_h, std::
   return errors;
 }
 
-void parse_penalty(const std::string& text, const std::string& field, JobModel& job) {
-  if (text == "none" || text.empty()) {
-    job.penalty = Penalty::none;
-    job.penalty_h = 0.0;
-    return;
-  }
+PenaltyRule parse_penalty(const std::string& text, const std::string& file, const std::string& where) {
+  if (text == "none" || text.empty()) return {};
   const auto colon = text.find(':');
   const std::string kind = text.substr(0, colon);
-  if (kind == "lost-work") job.penalty = Penalty::lost_work;
-  else if (kind == "restart-delay") job.penalty = Penalty::restart_delay;
-  else throw InputError(field, "", "expected none, lost-work:P or restart-delay:P (P in hours), got '" + text + "'");
-  const double hours = colon == std::string::npos ? -1.0 : csv::to_number(text.substr(colon + 1)).value_or(-1.0);
-  if (hours < 0.0) throw InputError(field, "", "expected a penalty of P >= 0 hours after the colon, got '" + text + "'");
-  job.penalty_h = hours;
+  PenaltyRule rule;
+  if (kind == "lost-work") rule.kind = Penalty::lost_work;
+  else if (kind == "restart-delay") rule.kind = Penalty::restart_delay;
+  else throw InputError(file, where, "expected none, lost-work:P or restart-delay:P (P in hours), got '" + text + "'");
+  rule.hours = colon == std::string::npos ? -1.0 : csv::to_number(text.substr(colon + 1)).value_or(-1.0);
+  if (rule.hours < 0.0) throw InputError(file, where, "expected a penalty of P >= 0 hours after the colon, got '" + text + "'");
+  return rule;
 }
 
 std::optional<JobOutcome> duration_on_path(const JobModel& job, std::span<const int> states, double time_step_h) {

@@ -41,8 +41,13 @@ struct JobModel {
 /// value and rule ("penalty_h = 5 violates: a whole number of 2 h steps"); empty if valid.
 [[nodiscard]] std::vector<std::string> validate(const JobModel& job, double time_step_h, std::size_t state_count);
 
-/// Parses "none", "lost-work:P", "restart-delay:P" (P in hours); throws InputError naming `field`.
-void parse_penalty(const std::string& text, const std::string& field, JobModel& job);
+/// A penalty per interruption as a file or option states it.
+struct PenaltyRule {
+  Penalty kind = Penalty::none;
+  double hours = 0.0;  ///< P [h], >= 0
+};
+/// Parses "none", "lost-work:P", "restart-delay:P" (P in hours); InputError(file, where) otherwise.
+[[nodiscard]] PenaltyRule parse_penalty(const std::string& text, const std::string& file, const std::string& where);
 
 /// What one realisation of a job gave.
 struct JobOutcome {

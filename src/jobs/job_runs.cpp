@@ -23,16 +23,16 @@ const char* to_string(JobMethod m) {
   return "?";
 }
 
-std::vector<JobMethod> parse_job_methods(const std::string& text, const std::string& field) {
+std::vector<JobMethod> parse_job_methods(const std::string& text, const std::string& file, const std::string& where) {
   if (text == "exact") return {JobMethod::exact};
   if (text == "monte-carlo") return {JobMethod::monte_carlo};
   if (text == "both") return {JobMethod::exact, JobMethod::monte_carlo};
   if (text == "replay") return {JobMethod::replay};
   if (text == "exact+replay") return {JobMethod::exact, JobMethod::replay};
-  throw InputError(field, "", "expected exact, monte-carlo, both, replay or exact+replay, got '" + text + "'");
+  throw InputError(file, where, "expected exact, monte-carlo, both, replay or exact+replay, got '" + text + "'");
 }
 
-std::vector<unsigned> parse_start_months(const std::string& text, const std::string& field) {
+std::vector<unsigned> parse_start_months(const std::string& text, const std::string& file, const std::string& where) {
   if (text.empty()) return {};
   static const std::array<const char*, 12> names{"jan", "feb", "mar", "apr", "may", "jun",
                                                  "jul", "aug", "sep", "oct", "nov", "dec"};
@@ -45,12 +45,12 @@ std::vector<unsigned> parse_start_months(const std::string& text, const std::str
     unsigned found = 0;
     for (unsigned m = 1; m <= 12; ++m)
       if (item == names[m - 1] || item == std::to_string(m)) found = m;
-    if (found == 0) throw InputError(field, "", "expected a month 1..12 (or jan..dec), a list of them, or 'all', got '" + item + "'");
+    if (found == 0) throw InputError(file, where, "expected a month 1..12 (or jan..dec), a list of them, or 'all', got '" + item + "'");
     months.push_back(found);
   }
   std::sort(months.begin(), months.end());
   if (std::adjacent_find(months.begin(), months.end()) != months.end())
-    throw InputError(field, "", "a start month is given twice in '" + text + "'");
+    throw InputError(file, where, "a start month is given twice in '" + text + "'");
   return months;
 }
 

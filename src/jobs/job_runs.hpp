@@ -24,12 +24,14 @@ enum class JobMethod { exact, monte_carlo, replay };
 [[nodiscard]] const char* to_string(JobMethod m);
 
 /// Which methods: "exact", "monte-carlo", "both" (exact and Monte Carlo), "replay",
-/// "exact+replay". InputError naming `field` otherwise.
-[[nodiscard]] std::vector<JobMethod> parse_job_methods(const std::string& text, const std::string& field);
+/// "exact+replay". InputError(file, where) otherwise.
+[[nodiscard]] std::vector<JobMethod> parse_job_methods(const std::string& text, const std::string& file,
+                                                       const std::string& where);
 
 /// "" -> {} (no start month), "all" -> 1..12, "3" or "mar" -> {3}; a comma-separated list of
-/// those too. InputError naming `field` otherwise.
-[[nodiscard]] std::vector<unsigned> parse_start_months(const std::string& text, const std::string& field);
+/// those too. InputError(file, where) otherwise.
+[[nodiscard]] std::vector<unsigned> parse_start_months(const std::string& text, const std::string& file,
+                                                       const std::string& where);
 
 struct JobRequest {
   std::vector<JobMethod> methods{JobMethod::exact};

@@ -62,10 +62,7 @@ StudySpec read_study(const std::string& path) {
     if (auto h = v.optional_string("hydrodynamics")) {
       if (vs.source != VesselSource::vessel_folder)
         throw InputError(path, "field " + v.field("hydrodynamics"), "only a vessel folder has hydrodynamics to choose");
-      vs.hydrodynamics = hydro::parse_hydrodynamic_method(*h);
-      if (!vs.hydrodynamics)
-        throw InputError(path, "field " + v.field("hydrodynamics"),
-                         fmt::format("expected \"strip-theory\" or \"panel-method\", got \"{}\"", *h));
+      vs.hydrodynamics = hydro::parse_hydrodynamic_method(*h, path, "field " + v.field("hydrodynamics"));
     }
     s.vessels.push_back(vs);
   }
@@ -79,8 +76,10 @@ StudySpec read_study(const std::string& path) {
     s.job_climate = j->resolve(j->string("climate"));
     s.job.model.work_h = j->number("hours");
     if (!(s.job.model.work_h > 0.0)) throw InputError(path, "field job.hours", "must be > 0 hours");
-    jobs::parse_penalty(j->optional_string("penalty").value_or("none"), path + ": field job.penalty", s.job.model);
-    s.job.methods = jobs::parse_job_methods(j->optional_string("method").value_or("exact"), path + ": field job.method");
+    const auto penalty = jobs::parse_penalty(j->optional_string("penalty").value_or("none"), path, "field job.penalty");
+    s.job.model.penalty = penalty.kind;
+    s.job.model.penalty_h = penalty.hours;
+    s.job.methods = jobs::parse_job_methods(j->optional_string("method").value_or("exact"), path, "field job.method");
     if (j->contains("start_month")) {
       // One month (1..12 or "mar"), a list of them, or "all".
       std::string months;
@@ -93,7 +92,7 @@ StudySpec read_study(const std::string& path) {
           months = std::to_string(j->integer("start_month"));
         }
       }
-      s.job.start_months = jobs::parse_start_months(months, path + ": field job.start_month");
+      s.job.start_months = jobs::parse_start_months(months, path, "field job.start_month");
     }
     if (auto r = j->optional_integer("realisations")) {
       if (*r < 1) throw InputError(path, "field job.realisations", "must be >= 1");

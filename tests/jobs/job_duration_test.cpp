@@ -14,6 +14,13 @@ using namespace workability::jobs;
 
 namespace {
 
+// The penalty of `text` (parse_penalty's syntax) set on a job model.
+void apply_penalty(JobModel& job, const std::string& text) {
+  const PenaltyRule rule = parse_penalty(text, "--penalty", "");
+  job.penalty = rule.kind;
+  job.penalty_h = rule.hours;
+}
+
 JobModel job_with_limits(std::size_t states, std::size_t stop_k, std::size_t resume_k, double work_h) {
   JobModel job;
   job.work_h = work_h;
@@ -61,7 +68,9 @@ TEST(DurationOnPath, PartialLastStep) {
 
 TEST(DurationOnPath, LostWorkRollsBackButNeverBelowZero) {
   JobModel job = job_with_limits(2, 1, 1, 8.0);  // 4 steps of 2 h
-  parse_penalty("lost-work:4", "--penalty", job);
+  const auto lost = parse_penalty("lost-work:4", "--penalty", "");
+  job.penalty = lost.kind;
+  job.penalty_h = lost.hours;
   // work 1 step, interrupt (roll back 2 steps, only 1 done -> 0), work 3, interrupt (lose 2 of 3), work 3.
   const std::vector<int> path{0, 1, 0, 0, 0, 1, 0, 0, 0, 0};
   const auto r = duration_on_path(job, path, 2.0);
@@ -74,7 +83,9 @@ TEST(DurationOnPath, LostWorkRollsBackButNeverBelowZero) {
 
 TEST(DurationOnPath, RestartDelayGivesNoProgressForTheFirstHoursAfterAnInterruption) {
   JobModel job = job_with_limits(2, 1, 1, 6.0);  // 3 steps
-  parse_penalty("restart-delay:4", "--penalty", job);
+  const auto delay = parse_penalty("restart-delay:4", "--penalty", "");
+  job.penalty = delay.kind;
+  job.penalty_h = delay.hours;
   const std::vector<int> path{0, 1, 0, 0, 0, 0, 0};
   const auto r = duration_on_path(job, path, 2.0);
   ASSERT_TRUE(r);
@@ -106,9 +117,9 @@ TEST(JobModel, ValidateNamesFieldValueAndRule) {
   EXPECT_NE(errors[1].find("state 2 may resume but not continue"), std::string::npos);
   EXPECT_TRUE(validate(job_with_limits(3, 2, 1, 240.0), 2.0, 3).empty());
   JobModel bad;
-  EXPECT_THROW(parse_penalty("lost-work", "--penalty", bad), InputError);
-  EXPECT_THROW(parse_penalty("late:3", "--penalty", bad), InputError);
-  EXPECT_THROW(parse_penalty("restart-delay:-2", "--penalty", bad), InputError);
+  EXPECT_THROW((void)parse_penalty("lost-work", "--penalty", ""), InputError);
+  EXPECT_THROW((void)parse_penalty("late:3", "--penalty", ""), InputError);
+  EXPECT_THROW((void)parse_penalty("restart-delay:-2", "--penalty", ""), InputError);
 }
 
 // ---- exact distribution against brute-force enumeration with the path pricer ----------------
@@ -121,7 +132,7 @@ TEST(ExactDistribution, EqualsEnumerationOfAllPathsWithThePathPricer) {
   const Eigen::VectorXd start = (Eigen::VectorXd(3) << 0.5, 0.3, 0.2).finished();
   for (const std::string penalty : {"none", "lost-work:2", "restart-delay:1"}) {
     JobModel job = job_with_limits(3, 2, 1, 3.5);  // 4 steps, last partial
-    parse_penalty(penalty, "--penalty", job);
+    apply_penalty(job, penalty);
     const auto exact = exact_distribution(job, process, start, {1e-14, 12});
     const int T = 11;
     std::vector<double> pmf(T, 0.0);
@@ -150,7 +161,7 @@ TEST_P(ExactVersusMonteCarlo, MeanWithinThreeStandardErrorsAndP90Within2Percent)
   const auto process = northsea();
   const auto start = stationary(process);
   JobModel job = job_with_limits(8, 3, 3, 240.0);  // Hs < 3 m workable
-  parse_penalty(GetParam(), "--penalty", job);
+  apply_penalty(job, GetParam());
   const auto exact = exact_distribution(job, process, start);
   EXPECT_LT(exact.tail_mass, 1e-9);
   SimulationOptions options;
@@ -172,7 +183,7 @@ INSTANTIATE_TEST_SUITE_P(Penalties, ExactVersusMonteCarlo,
 TEST(Simulate, ResultsDoNotDependOnTheThreadCount) {
   const auto process = northsea();
   JobModel job = job_with_limits(8, 4, 3, 100.0);
-  parse_penalty("lost-work:12", "--penalty", job);
+  apply_penalty(job, "lost-work:12");
   SimulationOptions one;
   one.realisations = 20'000;
   one.threads = 1;
@@ -192,11 +203,11 @@ TEST(ExactDistribution, PenaltiesAndHysteresisOnlyEverLengthenTheJob) {
   const JobModel base = job_with_limits(8, 3, 3, 240.0);
   const double m0 = mean_h(exact_distribution(base, process, start));
   JobModel zero = base;
-  parse_penalty("lost-work:0", "--penalty", zero);
+  apply_penalty(zero, "lost-work:0");
   EXPECT_NEAR(mean_h(exact_distribution(zero, process, start)), m0, 1e-9);
   for (const std::string pen : {"lost-work:24", "restart-delay:24"}) {
     JobModel j = base;
-    parse_penalty(pen, "--penalty", j);
+    apply_penalty(j, pen);
     EXPECT_GT(mean_h(exact_distribution(j, process, start)), m0 + 10.0) << pen;
   }
   const JobModel hysteresis = job_with_limits(8, 3, 2, 240.0);
@@ -231,7 +242,7 @@ TEST(ExactVersusMonteCarloSeasonal, AScheduleOfTwoMatricesAgreesToo) {
   std::fill(process.schedule.begin() + 50, process.schedule.end(), 1);
   process.offset = 25;
   JobModel job = job_with_limits(8, 3, 2, 240.0);
-  parse_penalty("restart-delay:12", "--penalty", job);
+  apply_penalty(job, "restart-delay:12");
   const auto start = stationary(process);
   const auto exact = exact_distribution(job, process, start);
   SimulationOptions options;

@@ -66,5 +66,5 @@ add_test(NAME cli.raos_vessel_panel_method
          COMMAND sh -c "${RAOS_WK} -q raos --vessel ${PROJECT_SOURCE_DIR}/vessels/box-barge-100x20x5 --headings 180 --out ${RAOS_OUT}/box_panel && grep -c ',heave,' ${RAOS_OUT}/box_panel/raos.csv && grep -c '3-D panel method on 48 frequencies' ${RAOS_OUT}/box_panel/notes.txt")
 set_tests_properties(cli.raos_vessel_panel_method PROPERTIES PASS_REGULAR_EXPRESSION "^48\n1\n")
 add_test(NAME cli.raos_bad_hydrodynamics_method
-         COMMAND ${RAOS_EXPECT_ERROR} "--hydrodynamics: expected strip-theory or panel-method" ${RAOS_OUT}/error_method --
+         COMMAND ${RAOS_EXPECT_ERROR} "--hydrodynamics: expected \"strip-theory\" or \"panel-method\", got \"lewis\"" ${RAOS_OUT}/error_method --
                  ${RAOS_WK} -q raos --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --hydrodynamics lewis --out ${RAOS_OUT}/error_method)

@@ -144,11 +144,7 @@ VesselModel read_vessel(const std::string& folder) {
     const TomlTable hydro = root.table("hydrodynamics");
     hydro.check_keys({"method", "panel_size_m"});
     if (const auto m = hydro.optional_string("method")) {
-      const auto parsed = parse_hydrodynamic_method(*m);
-      if (!parsed)
-        throw InputError(file, "field " + hydro.field("method"),
-                         fmt::format("expected \"strip-theory\" or \"panel-method\", got \"{}\"", *m));
-      v.hydrodynamics.method = *parsed;
+      v.hydrodynamics.method = parse_hydrodynamic_method(*m, file, "field " + hydro.field("method"));
     }
     if (hydro.optional_number("panel_size_m")) v.hydrodynamics.panel_size_m = positive(hydro, "panel_size_m");
     if (v.hydrodynamics.panel_size_m > 0.25 * v.breadth_m)
