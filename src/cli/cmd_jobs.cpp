@@ -145,7 +145,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--job-hours", o->job_hours, "Net working time of the job [h]")->required();
       sub.add_option("--penalty", o->penalty, "none, lost-work:P or restart-delay:P (P hours per interruption)");
       sub.add_option("--method", o->method, "exact, monte-carlo, both, replay (the climate's historical series) or exact+replay")->check(CLI::IsMember({"exact", "monte-carlo", "both", "replay", "exact+replay"}));
-      sub.add_option("--realisations", o->realisations, "Monte Carlo realisations")->check(CLI::PositiveNumber);
+      sub.add_option("--realisations", o->realisations, "Monte Carlo realisations (1 .. 100000000)")->check(CLI::Range(std::size_t{1}, std::size_t{100'000'000}));
       sub.add_option("--seed", o->seed, "Monte Carlo seed: realisation k uses stream (seed, k)");
       sub.add_option("--threads", o->threads, "Threads (0: all cores; results do not depend on it)")->check(CLI::NonNegativeNumber);
       sub.add_option("--start-state", o->start_state, "Start in this state (1-based) instead of the stationary climate (with --workable-states)");

@@ -1,5 +1,7 @@
 #include "core/output_folder.hpp"
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -7,6 +9,18 @@
 #include "core/error.hpp"
 
 namespace workability {
+
+const std::string& checked_file_name(const std::string& name, const std::string& file, const std::string& where) {
+  const bool allowed = !name.empty() && name.size() <= 64 && name.front() != '.' &&
+                       std::all_of(name.begin(), name.end(), [](char c) {
+                         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                                c == '_' || c == '-';
+                       });
+  if (!allowed)
+    throw InputError(file, where, "'" + name + "' cannot name an output folder: use 1 to 64 letters, digits, '.', '_' "
+                                  "or '-', not starting with '.'");
+  return name;
+}
 
 void OutputFolder::add(std::string name, std::string content) {
   for (auto& [existing, text] : files_)

@@ -9,6 +9,11 @@
 
 namespace workability {
 
+/// Names from a user's file become file or folder names only through this: 1..64 characters of
+/// A-Z a-z 0-9 . _ - (no separator, no leading dot, so never "", ".", ".." or a path). Returns
+/// the name; InputError(file, where) naming the rule otherwise.
+[[nodiscard]] const std::string& checked_file_name(const std::string& name, const std::string& file, const std::string& where);
+
 class OutputFolder {
  public:
   explicit OutputFolder(std::string folder) : folder_(std::move(folder)) {}

@@ -37,6 +37,12 @@ struct JobModel {
   std::vector<bool> resume_workable;
 };
 
+/// Bounds of a job model (docs/formats/jobs.md, "Limits"): the exact engine holds
+/// (work steps x 2 x delay levels x states) doubles per step, so these keep it within memory.
+inline constexpr double max_work_steps = 100'000;     ///< work_h / dt
+inline constexpr double max_penalty_steps = 10'000;   ///< penalty_h / dt
+inline constexpr double max_job_cells = 50'000'000;   ///< work steps x (penalty steps + 1) x 2 x states
+
 /// Checks a model against a climate step and state count; returns messages naming the field,
 /// value and rule ("penalty_h = 5 violates: a whole number of 2 h steps"); empty if valid.
 [[nodiscard]] std::vector<std::string> validate(const JobModel& job, double time_step_h, std::size_t state_count);

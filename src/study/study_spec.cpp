@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/output_folder.hpp"
 #include "core/toml_file.hpp"
 
 namespace workability::study {
@@ -16,11 +17,14 @@ StudySpec read_study(const std::string& path) {
   t.check_keys({"name", "description", "criteria", "headings_deg", "heading_weights", "spectrum", "vessel", "scatter", "job"});
   StudySpec s;
   s.file = path;
-  s.name = t.string("name");
+  s.name = checked_file_name(t.string("name"), path, "field name");
   s.description = t.optional_string("description").value_or("");
   s.criteria_file = t.resolve(t.string("criteria"));
   for (double h : t.numbers("headings_deg")) {
     if (h < 0.0 || h > 360.0) throw InputError(path, "field headings_deg", fmt::format("heading {} deg outside 0..360", h));
+    for (const double other : s.heading_rad)
+      if (std::abs(other - h * std::numbers::pi / 180.0) < 1e-9)
+        throw InputError(path, "field headings_deg", fmt::format("heading {} deg is given twice", h));
     s.heading_rad.push_back(h * std::numbers::pi / 180.0);
   }
   if (s.heading_rad.empty()) throw InputError(path, "field headings_deg", "at least one heading is needed");
@@ -51,7 +55,10 @@ StudySpec read_study(const std::string& path) {
   for (const auto& v : t.tables("vessel")) {
     v.check_keys({"name", "folder", "raos", "wamit", "capytaine", "points_from", "hydrodynamics"});
     VesselSpec vs;
-    vs.name = v.string("name");
+    vs.name = checked_file_name(v.string("name"), path, "field " + v.field("name"));
+    for (const auto& other : s.vessels)
+      if (other.name == vs.name)
+        throw InputError(path, "field " + v.field("name"), "vessel '" + vs.name + "' is named twice: each vessel's results go to a folder of its name");
     int given = 0;
     if (auto f = v.optional_string("folder")) { vs.source = VesselSource::vessel_folder; vs.path = v.resolve(*f); ++given; }
     if (auto f = v.optional_string("raos")) { vs.source = VesselSource::raos_csv; vs.path = v.resolve(*f); ++given; }
@@ -95,7 +102,7 @@ StudySpec read_study(const std::string& path) {
       s.job.start_months = jobs::parse_start_months(months, path, "field job.start_month");
     }
     if (auto r = j->optional_integer("realisations")) {
-      if (*r < 1) throw InputError(path, "field job.realisations", "must be >= 1");
+      if (*r < 1 || *r > 100'000'000) throw InputError(path, "field job.realisations", "must be 1 .. 100000000");
       s.job.realisations = static_cast<std::size_t>(*r);
     }
     if (auto seed = j->optional_integer("seed")) s.job.seed = static_cast<std::uint64_t>(*seed);

@@ -241,7 +241,9 @@ Climate read_climate(const std::string& folder) {
   c.description = toml.optional_string("description").value_or("");
   c.source = toml.optional_string("source").value_or("");
   const auto dt = toml.optional_number("time_step_h");
-  if (dt && !(*dt > 0.0)) throw InputError(manifest, "field time_step_h", "must be > 0 hours");
+  // A minute to a month: outside that a chain step is a unit mistake (docs/formats/climate.md).
+  if (dt && !(*dt >= 1.0 / 60.0 && *dt <= 744.0))
+    throw InputError(manifest, "field time_step_h", fmt::format("{:g} h is outside 1/60 .. 744 h (a minute to a month)", *dt));
 
   if (auto states = toml.optional_table("states")) {
     states->check_keys({"file"});
