@@ -58,6 +58,14 @@ JobModel job_on_weather(JobModel job, const JobWeather& weather, const std::stri
   job.stop_workable = weather.stop_workable;
   job.resume_workable = weather.resume_workable;
   throw_if_invalid(validate(job, weather.chain.time_step_h, weather.chain.state_count()), field);
+  // A job must be able to start: some state within the resume limit must occur in the climate.
+  const Eigen::VectorXd pi = climate::stationary_distribution(weather.chain.transition);
+  double startable = 0.0;
+  for (std::size_t s = 0; s < job.resume_workable.size(); ++s)
+    if (job.resume_workable[s]) startable += pi(static_cast<Eigen::Index>(s));
+  if (!(startable > 1e-12))
+    throw InputError(field, "", fmt::format("the job can never start: the states where work may start ({}) never occur in "
+                                            "the climate's chain (stationary probability {:.3g})", weather.description, startable));
   return job;
 }
 

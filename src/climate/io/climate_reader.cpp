@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -228,6 +229,21 @@ ScatterDiagram read_scatter(const std::string& path, const std::string& hs_label
   return s;
 }
 
+namespace {
+
+// A chain the job engine can use has one stationary distribution: a reducible chain (say an
+// identity matrix) has no climate to start a job from.
+void require_stationary(const Eigen::MatrixXd& p, const std::string& path) {
+  try {
+    (void)stationary_distribution(p);
+  } catch (const std::domain_error& e) {
+    throw InputError(path, "", std::string(e.what()) + ": some states never lead to the others, so the chain has no "
+                                   "one climate to start a job from");
+  }
+}
+
+}  // namespace
+
 Climate read_climate(const std::string& folder) {
   namespace fs = std::filesystem;
   const std::string manifest = (fs::path(folder) / "climate.toml").string();
@@ -274,6 +290,7 @@ Climate read_climate(const std::string& folder) {
     if (static_cast<std::size_t>(p.rows()) != c.states.size())
       throw InputError(path, "", fmt::format("the matrix has {} states, the states file {}", p.rows(), c.states.size()));
     c.chain = MarkovChain{*dt, checked_row_stochastic(p, path, c.notes)};
+    require_stationary(c.chain->transition, path);
     c.chain_origin = "transition matrix " + path;
   }
   if (persistence) {
@@ -300,6 +317,7 @@ Climate read_climate(const std::string& folder) {
       if (static_cast<std::size_t>(matrices[m].rows()) != c.states.size())
         throw InputError(path, "", fmt::format("the matrices have {} states, the states file {}", matrices[m].rows(), c.states.size()));
       chains.transition[m] = checked_row_stochastic(matrices[m], fmt::format("{} (month {})", path, m + 1), c.notes);
+      require_stationary(chains.transition[m], fmt::format("{} (month {})", path, m + 1));
     }
     c.monthly = std::move(chains);
   }
