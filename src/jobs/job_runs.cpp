@@ -54,6 +54,20 @@ std::vector<unsigned> parse_start_months(const std::string& text, const std::str
   return months;
 }
 
+namespace {
+
+JobRun run_of(unsigned month, JobMethod method, DurationDistribution d, double mean, double spread) {
+  JobRun r;
+  r.start_month = month;
+  r.method = method;
+  r.distribution = std::move(d);
+  r.mean_h = mean;
+  r.std_h = spread;
+  return r;
+}
+
+}  // namespace
+
 JobModel job_on_weather(JobModel job, const JobWeather& weather, const std::string& field) {
   job.stop_workable = weather.stop_workable;
   job.resume_workable = weather.resume_workable;
@@ -110,25 +124,17 @@ std::vector<JobRun> run_job(const JobModel& model, const JobWeather& weather, co
       progress.say(fmt::format("jobs: exact distribution, {} start month(s) ...", months.size()));
       std::vector<JobRun> part(months.size());
       parallel_for(months.size(), request.threads, [&](std::size_t i) {
-        JobRun r;
-        r.start_month = months[i];
-        r.distribution = exact_distribution(job, process_for(months[i]), start_for(months[i]));
-        r.mean_h = mean_h(r.distribution);
-        r.std_h = std_h(r.distribution);
-        r.unresolved_tail = r.distribution.tail_mass;
-        part[i] = std::move(r);
+        DurationDistribution d = exact_distribution(job, process_for(months[i]), start_for(months[i]));
+        const double mean = mean_h(d), spread = std_h(d), tail = d.tail_mass;
+        part[i] = run_of(months[i], JobMethod::exact, std::move(d), mean, spread);
+        part[i].unresolved_tail = tail;
       });
       for (auto& r : part) runs.push_back(std::move(r));
     } else if (method == JobMethod::monte_carlo) {
       for (const unsigned m : months) {
         progress.say(fmt::format("jobs: Monte Carlo, {} realisations, start month {} ...", request.simulation.realisations, label(m)));
         const SimulationResult s = simulate(job, process_for(m), start_for(m), request.simulation);
-        JobRun r;
-        r.start_month = m;
-        r.method = JobMethod::monte_carlo;
-        r.distribution = s.distribution;
-        r.mean_h = s.mean_h;
-        r.std_h = s.std_h;
+        JobRun r = run_of(m, JobMethod::monte_carlo, s.distribution, s.mean_h, s.std_h);
         r.standard_error_h = s.standard_error_h;
         r.realisations = s.realisations;
         runs.push_back(std::move(r));
@@ -140,12 +146,7 @@ std::vector<JobRun> run_job(const JobModel& model, const JobWeather& weather, co
         const ReplayStatistics& st = rr.by_month[m];
         if (st.starts == 0)
           throw InputError(source, "", fmt::format("no job started in month {} finishes within the record", label(m)));
-        JobRun r;
-        r.start_month = m;
-        r.method = JobMethod::replay;
-        r.distribution = st.distribution;
-        r.mean_h = st.mean_h;
-        r.std_h = st.std_h;
+        JobRun r = run_of(m, JobMethod::replay, st.distribution, st.mean_h, st.std_h);
         r.realisations = st.starts;
         r.unresolved_tail = static_cast<double>(st.censored) / static_cast<double>(st.starts + st.censored);
         runs.push_back(std::move(r));
