@@ -18,6 +18,7 @@
 #include "response/io/rao_csv.hpp"
 #include "response/moonpool/moonpool_io.hpp"
 #include "response/moonpool/moonpool_response.hpp"
+#include "response/roll/equivalent_linearisation.hpp"
 #include "response/roll/sea_state_roll.hpp"
 #include "workability/criteria.hpp"
 #include "workability/sea_state_models.hpp"
@@ -91,9 +92,12 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
     const auto devices = response::roll::read_roll_devices(manifest);
     auto model = std::make_shared<const response::roll::VesselRollModel>(response::roll::make_vessel_roll_model(vessel, devices, *db));
     for (const auto& n : model->notes) out.notes.push_back(spec.name + ": " + n);
-    // Linear RAOs for the linear parts of a report: roll damping at the reference amplitude.
-    out.raos = response::roll::linearised_raos(*db, *model, model->viscous.b1 + model->viscous.b2 *
-                   (8.0 / (3.0 * std::numbers::pi)) * model->roll_natural_frequency_rad_s * devices.settings.reference_roll_amplitude_rad, 0.0);
+    // Linear RAOs for the linear parts of a report: roll damping linearised for regular roll
+    // at the reference amplitude and the natural frequency (equal energy per cycle,
+    // response/roll/equivalent_linearisation.hpp).
+    const double b44_reference = response::roll::equivalent_damping_regular(
+        model->viscous, devices.settings.reference_roll_amplitude_rad, model->roll_natural_frequency_rad_s);
+    out.raos = response::roll::linearised_raos(*db, *model, b44_reference, 0.0);
     // Sea-state RAOs: the stochastic linearisation per sea state, cached per (heading, Tp, Hs).
     auto base = std::make_shared<const response::roll::RollBaseResponse>(response::roll::roll_base_response(*db));
     auto cache = std::make_shared<std::map<std::tuple<double, double, double>, response::RaoSet>>();

@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "response/roll/equivalent_linearisation.hpp"
+
 namespace workability::response::roll {
 
 namespace {
@@ -45,7 +47,7 @@ DampingComponent make_component(std::string name, double b1, double b2, double p
   c.name = std::move(name);
   c.b1 = b1;
   c.b2 = b2;
-  c.b44_eq = b1 + eq_factor * w * phi_a * b2;
+  c.b44_eq = equivalent_damping_regular(NonlinearDamping{b1, b2, 0.0}, phi_a, w);  // Ikeda's parts have no cubic term
   c.b44_hat = c.b44_eq * hat;
   return c;
 }
