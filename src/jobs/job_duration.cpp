@@ -10,6 +10,7 @@
 #include "climate/sea_state_paths.hpp"
 #include "core/parallel.hpp"
 #include "core/random_streams.hpp"
+#include "jobs/duration_counts.hpp"
 #include "jobs/job_rules.hpp"
 
 namespace workability::jobs {
@@ -231,17 +232,12 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
 namespace {
 
 struct Accumulator {
-  std::vector<std::uint64_t> histogram;  // [elapsed steps - 1]
-  std::uint64_t n = 0, elapsed = 0, waiting = 0, penalty = 0, interruptions = 0;
+  detail::DurationCounts counts;
+  std::uint64_t elapsed = 0;
   std::uint64_t elapsed_squared = 0;  // overflow checked when accumulating
   void merge(const Accumulator& o) {
-    if (o.histogram.size() > histogram.size()) histogram.resize(o.histogram.size(), 0);
-    for (std::size_t i = 0; i < o.histogram.size(); ++i) histogram[i] += o.histogram[i];
-    n += o.n;
+    detail::add_counts(counts, o.counts);
     elapsed += o.elapsed;
-    waiting += o.waiting;
-    penalty += o.penalty;
-    interruptions += o.interruptions;
     elapsed_squared += o.elapsed_squared;
   }
 };
@@ -252,16 +248,11 @@ void record(Accumulator& acc, std::uint64_t elapsed, std::uint64_t waiting, std:
   if (elapsed != static_cast<std::uint64_t>(steps_needed) + waiting + penalty)
     throw std::logic_error(fmt::format("realisation {}: elapsed {} != work {} + waiting {} + penalty {} steps", k,
                                        elapsed, steps_needed, waiting, penalty));
-  if (acc.histogram.size() < elapsed) acc.histogram.resize(elapsed + elapsed / 2, 0);
-  ++acc.histogram[elapsed - 1];
-  ++acc.n;
+  detail::add_job(acc.counts, elapsed, waiting, penalty, interruptions);
   acc.elapsed += elapsed;
   if (elapsed > (1ULL << 31) || acc.elapsed_squared > UINT64_MAX - elapsed * elapsed)
     throw std::overflow_error("too many or too long realisations for the integer statistics");
   acc.elapsed_squared += elapsed * elapsed;
-  acc.waiting += waiting;
-  acc.penalty += penalty;
-  acc.interruptions += interruptions;
 }
 
 // Seasonal processes: one transition drawn per step, with the matrix of that step.
@@ -403,22 +394,14 @@ SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& p
   for (const auto& p : partial) total.merge(p);
 
   SimulationResult r;
-  r.realisations = total.n;
+  r.realisations = total.counts.jobs;
   r.threads_used = threads;
   const double dt = process.time_step_h;
-  const double n = static_cast<double>(total.n);
-  auto& d = r.distribution;
-  d.time_step_h = dt;
-  d.shortfall_h = rules.shortfall_h;
-  while (!total.histogram.empty() && total.histogram.back() == 0) total.histogram.pop_back();
-  d.pmf.resize(total.histogram.size());
-  for (std::size_t i = 0; i < total.histogram.size(); ++i) d.pmf[i] = static_cast<double>(total.histogram[i]) / n;
-  d.mean_interruptions = static_cast<double>(total.interruptions) / n;
-  d.mean_waiting_h = static_cast<double>(total.waiting) / n * dt;
-  d.mean_penalty_h = static_cast<double>(total.penalty) / n * dt;
+  const auto n = static_cast<double>(total.counts.jobs);
+  r.distribution = detail::empirical_distribution(total.counts, dt, rules.shortfall_h);
   const double mean_steps = static_cast<double>(total.elapsed) / n;
   r.mean_h = mean_steps * dt - rules.shortfall_h;
-  if (total.n > 1) {
+  if (total.counts.jobs > 1) {
     // Sample variance with N / (N - 1), computed from integer sums (exact up to the division).
     const double sum = static_cast<double>(total.elapsed);
     const double sum2 = static_cast<double>(total.elapsed_squared);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/parallel.hpp"
+#include "jobs/duration_counts.hpp"
 #include "jobs/job_rules.hpp"
 
 namespace workability::jobs {
@@ -74,11 +75,7 @@ ReplayResult replay(const JobModel& job, const climate::series::StateSeries& sta
   });
 
   ReplayResult r;
-  struct Sums {
-    std::vector<std::uint64_t> histogram;
-    std::uint64_t waiting = 0, penalty = 0, interruptions = 0;
-  };
-  std::array<Sums, 13> sums;
+  std::array<detail::DurationCounts, 13> counts;
   for (std::size_t m = 0; m < 13; ++m) r.by_month[m].month = static_cast<unsigned>(m);
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const auto& seg = states.segments[starts[k].first];
@@ -90,28 +87,16 @@ ReplayResult replay(const JobModel& job, const climate::series::StateSeries& sta
         continue;
       }
       ++r.by_month[m].starts;
-      Sums& s = sums[m];
-      if (s.histogram.size() < o.elapsed) s.histogram.resize(o.elapsed, 0);
-      ++s.histogram[o.elapsed - 1];
-      s.waiting += o.waiting;
-      s.penalty += o.penalty;
-      s.interruptions += o.interruptions;
+      detail::add_job(counts[m], o.elapsed, o.waiting, o.penalty, o.interruptions);
     }
   }
   for (std::size_t m = 0; m < 13; ++m) {
     ReplayStatistics& st = r.by_month[m];
-    DurationDistribution& d = st.distribution;
-    d.time_step_h = dt;
-    d.shortfall_h = rules.shortfall_h;
+    st.distribution = detail::empirical_distribution(counts[m], dt, rules.shortfall_h);
     if (st.starts == 0) continue;
     const auto n = static_cast<double>(st.starts);
-    d.pmf.resize(sums[m].histogram.size());
-    for (std::size_t i = 0; i < d.pmf.size(); ++i) d.pmf[i] = static_cast<double>(sums[m].histogram[i]) / n;
-    d.mean_interruptions = static_cast<double>(sums[m].interruptions) / n;
-    d.mean_waiting_h = static_cast<double>(sums[m].waiting) / n * dt;
-    d.mean_penalty_h = static_cast<double>(sums[m].penalty) / n * dt;
-    st.mean_h = mean_h(d);
-    st.std_h = st.starts > 1 ? std_h(d) * std::sqrt(n / (n - 1.0)) : 0.0;
+    st.mean_h = mean_h(st.distribution);
+    st.std_h = st.starts > 1 ? std_h(st.distribution) * std::sqrt(n / (n - 1.0)) : 0.0;
   }
   return r;
 }
