@@ -52,17 +52,6 @@ std::int64_t parse_time_step(const std::string& text) {
   return static_cast<std::int64_t>(std::llround(*v * scale));
 }
 
-std::vector<double> parse_numbers(const std::string& text, const std::string& field) {
-  std::vector<double> values;
-  for (const auto& cell : workability::csv::split_line(text)) {
-    const auto v = workability::csv::to_number(cell);
-    if (!v) throw workability::InputError(field, "", "expected comma-separated numbers, got '" + cell + "'");
-    if (!values.empty() && !(*v > values.back())) throw workability::InputError(field, "", "values must ascend strictly");
-    values.push_back(*v);
-  }
-  return values;
-}
-
 void run(const FromSeriesOptions& o, const workability::Progress& progress) {
   using namespace workability;
   using namespace workability::climate::series;
@@ -106,16 +95,23 @@ void run(const FromSeriesOptions& o, const workability::Progress& progress) {
   options.monthly = o.monthly;
   options.estimate.min_row_transitions = o.min_row_transitions;
   options.estimate.min_row_exits = o.min_row_exits;
-  if (!o.thresholds.empty()) options.thresholds_m = parse_numbers(o.thresholds, "--thresholds");
+  using csv::Order;
+  if (!o.thresholds.empty())
+    options.thresholds_m = csv::parse_number_list(o.thresholds, "--thresholds", Order::strictly_ascending, "wave heights in m");
   if (o.scatter_period.empty()) options.scatter_period = read.columns.tz.empty() ? PeriodKind::tp : PeriodKind::tz;
   else if (o.scatter_period == "tz" || o.scatter_period == "tp")
     options.scatter_period = o.scatter_period == "tz" ? PeriodKind::tz : PeriodKind::tp;
   else throw InputError("--scatter-period", "", "expected tz or tp, got '" + o.scatter_period + "'");
-  if (!o.scatter_hs_classes.empty()) options.scatter_hs_edges_m = parse_numbers(o.scatter_hs_classes, "--scatter-hs-classes");
+  if (!o.scatter_hs_classes.empty())
+    options.scatter_hs_edges_m =
+        csv::parse_number_list(o.scatter_hs_classes, "--scatter-hs-classes", Order::strictly_ascending, "wave heights in m");
   if (!o.scatter_period_classes.empty())
-    options.scatter_period_edges_s = parse_numbers(o.scatter_period_classes, "--scatter-period-classes");
-  if (options.scatter_hs_edges_m.size() == 1 || options.scatter_period_edges_s.size() == 1)
+    options.scatter_period_edges_s =
+        csv::parse_number_list(o.scatter_period_classes, "--scatter-period-classes", Order::strictly_ascending, "periods in s");
+  if (options.scatter_hs_edges_m.size() == 1)
     throw InputError("--scatter-hs-classes", "", "expected at least two class edges");
+  if (options.scatter_period_edges_s.size() == 1)
+    throw InputError("--scatter-period-classes", "", "expected at least two class edges");
   options.name = o.name.empty() ? fs::path(input).stem().string() : o.name;
   options.provenance = fmt::format("read as {} with Hs '{}', Tz '{}', Tp '{}'", to_string(format), read.columns.hs,
                                    read.columns.tz.empty() ? "-" : read.columns.tz, read.columns.tp.empty() ? "-" : read.columns.tp);

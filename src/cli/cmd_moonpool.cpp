@@ -52,16 +52,10 @@ std::vector<double> parse_periods(const std::string& text) {
     const auto n = static_cast<long>(std::floor((parts[2] - parts[0]) / parts[1] + 1e-6));
     for (long k = 0; k <= n; ++k) out.push_back(parts[0] + static_cast<double>(k) * parts[1]);
   } else {
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      const auto v = workability::csv::to_number(workability::csv::trim(item));
-      if (!v || !(*v > 0.0))
-        throw InputError("--periods", "", "expected comma-separated periods > 0 in seconds, got '" + item + "'");
-      out.push_back(*v);
-    }
+    out = workability::csv::parse_number_list(text, "--periods", workability::csv::Order::any, "periods > 0 in seconds");
+    for (double v : out)
+      if (!(v > 0.0)) throw InputError("--periods", "", fmt::format("expected comma-separated periods > 0 in seconds, got '{}'", v));
   }
-  if (out.empty()) throw InputError("--periods", "", "expected at least one period");
   std::sort(out.begin(), out.end());
   if (std::adjacent_find(out.begin(), out.end()) != out.end())
     throw InputError("--periods", "", "periods must be distinct");

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -40,17 +39,9 @@ struct RaosOptions {
 
 std::vector<double> parse_headings_deg(const std::string& text) {
   std::vector<double> headings;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    const auto value = workability::csv::to_number(workability::csv::trim(item));
-    if (!value)
-      throw workability::InputError("--headings", "", "expected comma-separated numbers in degrees, got '" + item + "'");
-    headings.push_back(*value * std::numbers::pi / 180.0);
-  }
-  if (headings.empty()) throw workability::InputError("--headings", "", "expected at least one heading in degrees");
-  for (std::size_t k = 1; k < headings.size(); ++k)
-    if (!(headings[k] > headings[k - 1])) throw workability::InputError("--headings", "", "headings must be strictly ascending");
+  for (double d : workability::csv::parse_number_list(text, "--headings", workability::csv::Order::strictly_ascending,
+                                                      "numbers in degrees"))
+    headings.push_back(d * std::numbers::pi / 180.0);
   return headings;
 }
 

@@ -41,6 +41,20 @@ std::optional<double> to_number(std::string_view s) {
   return value;
 }
 
+std::vector<double> parse_number_list(std::string_view text, const std::string& field, Order order,
+                                      std::string_view what) {
+  const std::vector<std::string> cells = split_line(text);
+  std::vector<double> values;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const auto v = to_number(cells[i]);
+    if (!v) throw InputError(field, "", fmt::format("expected comma-separated {}, got '{}'", what, cells[i]));
+    if (order == Order::strictly_ascending && i > 0 && !(*v > values.back()))
+      throw InputError(field, "", fmt::format("expected strictly ascending {}; '{}' follows '{}'", what, cells[i], cells[i - 1]));
+    values.push_back(*v);
+  }
+  return values;
+}
+
 Table parse(std::string_view text, const std::string& path) {
   Table table;
   table.path = path;

@@ -45,6 +45,16 @@ struct Table {
 /// Parses a finite double; std::nullopt for anything else (empty, text, nan, inf).
 [[nodiscard]] std::optional<double> to_number(std::string_view s);
 
+enum class Order { any, strictly_ascending };
+
+/// Parses a list of finite numbers such as an option's "0, 45, 90" (split and trimmed as by
+/// split_line), never empty. `field` names the option or field, `what` the numbers
+/// ("numbers in degrees"): InputError(field, "", "expected comma-separated <what>, got '<cell>'")
+/// for a cell that is not a finite number (an empty one too), and with strictly_ascending
+/// "expected strictly ascending <what>; '<cell>' follows '<cell before>'".
+[[nodiscard]] std::vector<double> parse_number_list(std::string_view text, const std::string& field,
+                                                    Order order = Order::any, std::string_view what = "numbers");
+
 /// Builds CSV text: header first, then rows. Numbers are written with up to 10 significant
 /// digits; writing a NaN or an infinity throws std::logic_error (none may reach a report).
 class Writer {

@@ -37,6 +37,8 @@ workability_series_error(classes_not_from_zero "--classes: the first class limit
 workability_series_error(no_hs_column "--hs-column: name the Hs column" climate-from-series --input ${SERIES_INPUT}/tiny.csv --classes 0,1)
 workability_series_error(unknown_column "tiny.csv: .*swh" climate-from-series --input ${SERIES_INPUT}/tiny.csv --hs-column swh --classes 0,1)
 workability_series_error(bad_value "bad_value.csv: line 3, column hs: expected a finite number, got 'high'" climate-from-series --input ${SERIES_INPUT}/bad_value.csv --hs-column hs --classes 0,1)
+workability_series_error(thresholds_not_ascending "--thresholds: expected strictly ascending wave heights in m; '0.5' follows '1'" climate-from-series --input ${SERIES_INPUT}/tiny.csv --hs-column hs --classes 0,1 --thresholds 1,0.5)
+workability_series_error(one_period_edge "--scatter-period-classes: expected at least two class edges" climate-from-series --input ${SERIES_INPUT}/tiny.csv --hs-column hs --classes 0,1 --scatter-period-classes 4)
 workability_series_error(dt_not_a_multiple "--dt: the time step 1.5 h is not a whole multiple of the series' step 1 h" climate-from-series --input ${SERIES_INPUT}/tiny.csv --hs-column hs --classes 0,1 --dt 90min)
 workability_series_error(start_month_without_monthly_chains "climate.toml: field monthly_transition_matrices: start months need monthly chains" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --start-month 3)
 workability_series_error(replay_without_series "climate.toml: field state_series: replay needs the historical state series" jobs --climate ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986 --workable-states 3 --job-hours 240 --method replay)

@@ -36,6 +36,20 @@ TEST(Csv, ErrorsNameFileLineAndColumn) {
   EXPECT_FALSE(csv::to_number("inf").has_value());
 }
 
+TEST(Csv, NumberListsNameTheOptionAndTheOffendingCell) {
+  EXPECT_EQ(csv::parse_number_list(" 0, 45 ,90", "--headings"), (std::vector<double>{0.0, 45.0, 90.0}));
+  EXPECT_EQ(csv::parse_number_list("3,1", "--periods"), (std::vector<double>{3.0, 1.0}));
+  EXPECT_EQ(test::input_error_message([] { (void)csv::parse_number_list("0,x", "--headings", csv::Order::any, "numbers in degrees"); }),
+            "--headings: expected comma-separated numbers in degrees, got 'x'");
+  EXPECT_EQ(test::input_error_message([] { (void)csv::parse_number_list("1,,2", "--thresholds"); }),
+            "--thresholds: expected comma-separated numbers, got ''");
+  EXPECT_EQ(test::input_error_message([] { (void)csv::parse_number_list("1,inf", "--thresholds"); }),
+            "--thresholds: expected comma-separated numbers, got 'inf'");
+  EXPECT_EQ(test::input_error_message(
+                [] { (void)csv::parse_number_list("0,2,2", "--classes", csv::Order::strictly_ascending, "wave heights in m"); }),
+            "--classes: expected strictly ascending wave heights in m; '2' follows '2'");
+}
+
 TEST(Csv, WriterRefusesNaN) {
   csv::Writer w({"a_m"});
   EXPECT_THROW(w.cell(std::nan("")), std::logic_error);

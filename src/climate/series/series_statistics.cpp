@@ -85,14 +85,7 @@ TimeSeries resample(const TimeSeries& series, std::int64_t step_s, ResampleRule 
 // ---------------------------------------------------------------- classes
 
 std::vector<double> parse_class_limits(const std::string& text, const std::string& field) {
-  std::vector<double> limits;
-  for (const auto& cell : csv::split_line(text)) {
-    const auto v = csv::to_number(cell);
-    if (!v) throw InputError(field, "", fmt::format("expected comma-separated wave heights in m, got '{}'", cell));
-    if (!limits.empty() && !(*v > limits.back()))
-      throw InputError(field, "", fmt::format("class limits must ascend strictly; {} follows {}", *v, limits.back()));
-    limits.push_back(*v);
-  }
+  const std::vector<double> limits = csv::parse_number_list(text, field, csv::Order::strictly_ascending, "wave heights in m");
   if (limits.size() < 2) throw InputError(field, "", "expected at least two class limits (two sea states), e.g. 0,1,2");
   if (limits.front() != 0.0)
     throw InputError(field, "", fmt::format("the first class limit must be 0 m (every wave height needs a class), got {}", limits.front()));
