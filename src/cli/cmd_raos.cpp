@@ -58,10 +58,9 @@ void run_raos(const RaosOptions& o, const workability::Progress& progress) {
   hydro::HydroDB db;
   if (!o.vessel.empty()) {
     // The folder's hydrodynamics (strip theory or the panel method) on the study's frequencies;
-    // headings 0..180 deg by 15 unless given. Roll damping devices of the folder enter
+    // its default headings (0..180 deg by 15) unless given. Roll damping devices of the folder enter
     // linearised at their reference amplitude, as in a study.
-    if (headings.empty())
-      for (int d = 0; d <= 180; d += 15) headings.push_back(d * std::numbers::pi / 180.0);
+    if (headings.empty()) headings = study::default_headings();
     study::VesselSpec spec;
     spec.name = o.vessel;
     spec.path = o.vessel;

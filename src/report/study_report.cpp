@@ -1,18 +1,14 @@
 #include "report/study_report.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "core/csv.hpp"
+#include "core/degrees.hpp"
 #include "report/job_report.hpp"
 
 namespace workability::report {
-
-namespace {
-double deg(double rad) { return std::round(rad * 180.0 / std::numbers::pi * 1e6) / 1e6; }
-}  // namespace
 
 std::string limiting_hs_csv(const operability::LimitTable& t) {
   csv::Writer w({"heading_deg", "tz_s", "criterion", "limiting_hs_m", "resume_limiting_hs_m", "status", "governing_criterion"});
@@ -20,7 +16,7 @@ std::string limiting_hs_csv(const operability::LimitTable& t) {
     for (std::size_t ip = 0; ip < t.period_s.size(); ++ip) {
       for (std::size_t ic = 0; ic < t.criteria.size(); ++ic) {
         const auto k = t.index(ih, ip, ic);
-        w.cell(deg(t.heading_rad[ih])).cell(t.period_s[ip]).cell(t.criteria[ic]);
+        w.cell(to_degrees(t.heading_rad[ih])).cell(t.period_s[ip]).cell(t.criteria[ic]);
         if (t.status[k] == operability::CellStatus::not_evaluated)
           w.cell("").cell("").cell(std::string("not evaluated: ") + t.status_reason[ic]).cell("");
         else
@@ -28,7 +24,7 @@ std::string limiting_hs_csv(const operability::LimitTable& t) {
         w.end_row();
       }
       const std::size_t g = t.governing(ih, ip);
-      w.cell(deg(t.heading_rad[ih])).cell(t.period_s[ip]).cell("all");
+      w.cell(to_degrees(t.heading_rad[ih])).cell(t.period_s[ip]).cell("all");
       if (g == t.criteria.size()) {
         w.cell("").cell("").cell("not evaluated: no criterion evaluated").cell("");
       } else {
@@ -45,7 +41,7 @@ std::string workability_csv(const operability::LimitTable& t, const std::vector<
   for (std::size_t ih = 0; ih < t.heading_rad.size(); ++ih)
     for (std::size_t ic = 0; ic <= t.criteria.size(); ++ic) {
       const bool set = ic == t.criteria.size();
-      w.cell(deg(t.heading_rad[ih])).cell(set ? std::string("all") : t.criteria[ic]);
+      w.cell(to_degrees(t.heading_rad[ih])).cell(set ? std::string("all") : t.criteria[ic]);
       if (!set && !t.status_reason[ic].empty()) {
         w.cell("").cell("not evaluated: " + t.status_reason[ic]);
       } else {
@@ -94,7 +90,7 @@ void write_study(const study::StudyResult& r, OutputFolder& out) {
       for (const auto& hj : v.jobs)
         for (std::size_t s = 0; s < hj.weather.states.size(); ++s) {
           const auto& cls = hj.weather.states[s];
-          states.cell(deg(hj.heading_rad)).cell(s + 1).cell(cls.label).cell(cls.hs_lower_m);
+          states.cell(to_degrees(hj.heading_rad)).cell(s + 1).cell(cls.label).cell(cls.hs_lower_m);
           if (std::isfinite(cls.hs_upper_m)) states.cell(cls.hs_upper_m); else states.cell("");
           states.cell(hj.weather.stop_workable[s] ? "yes" : "no").cell(hj.weather.resume_workable[s] ? "yes" : "no");
           states.end_row();
@@ -102,7 +98,7 @@ void write_study(const study::StudyResult& r, OutputFolder& out) {
       out.add(dir + "job_states.csv", states.text());
     }
     for (std::size_t ih = 0; ih < r.spec.heading_rad.size(); ++ih) {
-      const double h = deg(r.spec.heading_rad[ih]);
+      const double h = to_degrees(r.spec.heading_rad[ih]);
       const study::HeadingJob* hj = ih < v.jobs.size() ? &v.jobs[ih] : nullptr;
       const std::string pct = v.scatter_limits ? csv::format_number(100.0 * v.workability.back()[ih]) : std::string();
       if (!hj) {

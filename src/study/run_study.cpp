@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "climate/io/climate_reader.hpp"
+#include "core/degrees.hpp"
 #include "core/error.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/io/criteria_reader.hpp"
@@ -15,8 +15,6 @@
 namespace workability::study {
 
 namespace {
-
-double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
 
 void note_energy_outside(const operability::LimitTable& t, const std::string& vessel, std::vector<std::string>& notes) {
@@ -78,10 +76,10 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
                                                responses.models, responses.sea_state_raos);
       vr.jobs = job_durations(spec.job, jc, *vr.job_limits, spec.file);
       for (const auto& hj : vr.jobs) {
-        for (const auto& n : hj.weather.notes) vr.notes.push_back(fmt::format("{}: heading {:g} deg: {}", vs.name, deg(hj.heading_rad), n));
+        for (const auto& n : hj.weather.notes) vr.notes.push_back(fmt::format("{}: heading {:g} deg: {}", vs.name, to_degrees(hj.heading_rad), n));
         if (hj.unlimited)
           vr.notes.push_back(fmt::format("{}: heading {:g} deg: no criterion limits the job on {}: every state is workable",
-                                         vs.name, deg(hj.heading_rad), jc.climate.name));
+                                         vs.name, to_degrees(hj.heading_rad), jc.climate.name));
       }
     }
     operability::LimitDiagnostics said;

@@ -33,6 +33,12 @@ std::vector<double> study_frequencies() {
   return w;
 }
 
+std::vector<double> default_headings() {
+  std::vector<double> h;
+  for (int d = 0; d <= 180; d += 15) h.push_back(d * std::numbers::pi / 180.0);
+  return h;
+}
+
 namespace {
 
 std::vector<std::pair<std::string, Eigen::Vector3d>> points_of(const hydro::VesselModel& v) {
@@ -44,7 +50,7 @@ std::vector<std::pair<std::string, Eigen::Vector3d>> points_of(const hydro::Vess
 std::vector<double> headings_for(const std::vector<double>& study_headings, bool for_spreading) {
   std::vector<double> h = study_headings;
   if (for_spreading)
-    for (int d = 0; d <= 180; d += 15) h.push_back(d * std::numbers::pi / 180.0);
+    for (double d : default_headings()) h.push_back(d);
   std::sort(h.begin(), h.end());
   h.erase(std::unique(h.begin(), h.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), h.end());
   return h;

@@ -31,6 +31,10 @@ struct VesselResponses {
 /// Frequencies used for vessels computed from their folders [rad/s].
 [[nodiscard]] std::vector<double> study_frequencies();
 
+/// Headings 0, 15, ..., 180 deg [rad]: those a spread sea is integrated over, and those of a
+/// vessel computed from its folder when none are asked for.
+[[nodiscard]] std::vector<double> default_headings();
+
 /// Builds the responses of one vessel for the given wave headings [rad]. `for_spreading`
 /// adds the 0..180 deg headings a spread sea needs.
 [[nodiscard]] VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<double>& heading_rad,
