@@ -118,16 +118,16 @@ void run(const FromSeriesOptions& o, const workability::Progress& progress) {
 
   progress.say(fmt::format("climate-from-series: reading {} ({}) ...", input, to_string(format)));
   const TimeSeries series = format == SeriesFormat::ndbc ? read_ndbc(input, read) : read_csv_series(input, read);
-  const SeriesClimate built = build_series_climate(series, options);
+  const SeriesClimateEstimate estimate = estimate_series_climate(series, options);
 
   OutputFolder out(o.out);
-  for (const auto& [name, text] : built.files) out.add(name, text);
-  for (const auto& note : built.notes) out.note(note);
+  for (const auto& [name, text] : series_climate_files(estimate)) out.add(name, text);
+  for (const auto& note : estimate.notes) out.note(note);
   out.commit();
   // The folder must be one that every other command accepts: read it back.
   (void)climate::read_climate(o.out);
-  progress.say(fmt::format("climate-from-series: {} states, {:g} h steps{}; climate written to {}", built.states.state_count,
-                           built.chain.time_step_h, o.monthly ? ", monthly chains" : "", o.out));
+  progress.say(fmt::format("climate-from-series: {} states, {:g} h steps{}; climate written to {}", estimate.states.state_count,
+                           estimate.chain.time_step_h, o.monthly ? ", monthly chains" : "", o.out));
 }
 
 const bool registered = workability::cli::register_command(

@@ -198,4 +198,18 @@ void TomlTable::check_keys(std::initializer_list<std::string_view> accepted) con
   }
 }
 
+std::string toml_string(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\r') out += "\\r";
+    else if (u < 0x20 || u == 0x7f) out += fmt::format("\\u{:04X}", static_cast<unsigned>(u));
+    else out += c;
+  }
+  return out + '"';
+}
+
 }  // namespace workability

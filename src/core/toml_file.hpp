@@ -59,4 +59,8 @@ class TomlTable {
   std::string prefix_;
 };
 
+/// `text` as a TOML basic string: in double quotes, with '"', '\' and the control characters
+/// escaped (TOML 1.0, "String"), for the manifests the project writes.
+[[nodiscard]] std::string toml_string(std::string_view text);
+
 }  // namespace workability

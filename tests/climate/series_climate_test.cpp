@@ -32,9 +32,9 @@ TimeSeries synthetic() {
   return s;
 }
 
-std::filesystem::path write_folder(const SeriesClimate& c, const std::string& name) {
+std::filesystem::path write_folder(const SeriesClimateEstimate& e, const std::string& name) {
   const auto dir = test::temporary_folder(name);
-  for (const auto& [file, text] : c.files) test::write_file(dir / file, text);
+  for (const auto& [file, text] : series_climate_files(e)) test::write_file(dir / file, text);
   return dir;
 }
 
@@ -46,7 +46,7 @@ TEST(SeriesClimate, TheFolderWrittenIsReadBackWithItsChainsScatterAndStateSeries
   o.class_limits_m = {0.0, 1.0, 2.0};
   o.monthly = true;
   const TimeSeries series = synthetic();
-  const SeriesClimate built = build_series_climate(series, o);
+  const SeriesClimateEstimate built = estimate_series_climate(series, o);
   const auto dir = write_folder(built, "series_climate_round_trip");
   const Climate c = read_climate(dir.string());
   // Rows written with 15 decimals need no rescaling; the one note is the scatter's counts
@@ -80,7 +80,7 @@ TEST(SeriesClimate, ResamplingAndTheRothkopfChainGiveAConsistentFolder) {
   o.class_limits_m = {0.0, 1.0, 2.0};
   o.time_step_s = 3 * 3600;
   o.chain = ChainEstimator::rothkopf;
-  const SeriesClimate built = build_series_climate(synthetic(), o);
+  const SeriesClimateEstimate built = estimate_series_climate(synthetic(), o);
   const Climate c = read_climate(write_folder(built, "series_climate_3h").string());
   EXPECT_EQ(c.chain->time_step_h, 3.0);
   EXPECT_FALSE(c.monthly);

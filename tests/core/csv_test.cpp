@@ -84,3 +84,10 @@ TEST(TomlFile, UnknownKeysAreErrorsListingTheAcceptedOnes) {
   EXPECT_THROW((void)TomlTable::parse("a = = 1", "s.toml"), InputError);
   EXPECT_THROW((void)t.number("name"), InputError);
 }
+
+TEST(TomlFile, StringsWrittenAreReadBackAsGiven) {
+  const std::string text = "buoy \"44005\", C:\\data\tread as ndbc\nsecond line \x01";
+  const auto t = TomlTable::parse("name = " + toml_string(text) + "\n", "written.toml");
+  EXPECT_EQ(t.string("name"), text);
+  EXPECT_EQ(toml_string("a \"b\" \\ c"), "\"a \\\"b\\\" \\\\ c\"");
+}

@@ -32,9 +32,8 @@ climate::Climate series_climate(const TimeSeries& s, const std::vector<double>& 
   o.class_limits_m = classes;
   o.monthly = true;
   o.time_step_s = 7200;
-  const auto built = build_series_climate(s, o);
   const auto dir = test::temporary_folder(name);
-  for (const auto& [file, text] : built.files) test::write_file(dir / file, text);
+  for (const auto& [file, text] : series_climate_files(estimate_series_climate(s, o))) test::write_file(dir / file, text);
   return climate::read_climate(dir.string());
 }
 

@@ -58,9 +58,9 @@ TEST(SeriesStudy, JobsOnANora3SeriesClimateByStartMonthExactAndReplay) {
   o.class_limits_m = {0.0, 1.0, 2.0, 3.0};
   o.monthly = true;
   o.time_step_s = 7200;
-  const auto built = build_series_climate(s, o);
   const auto dir = test::temporary_folder("series_study");
-  for (const auto& [file, text] : built.files) test::write_file(dir / "climate" / file, text);
+  for (const auto& [file, text] : series_climate_files(estimate_series_climate(s, o)))
+    test::write_file(dir / "climate" / file, text);
   const auto study_file = test::write_file(
       dir / "study.toml",
       fmt::format("name = 'series'\ncriteria = '{0}/criteria/marin-dsv.toml'\nheadings_deg = [180, 90]\n"

@@ -1,12 +1,16 @@
-// A climate folder built from a metocean time series (docs/formats/time_series.md):
-// what `workability climate-from-series` writes, as file contents, so that tests and the
-// validation tables use the same code as the command.
-//   build_series_climate()  series -> climate.toml, states.csv, transition_matrix.csv,
-//                           [monthly_transition_matrices.csv], scatter and persistence tables,
-//                           state_series.csv (for replay), gaps.csv, notes
-//   read_state_series()     state_series.csv back into a StateSeries (gaps kept as gaps)
+// A climate folder built from a metocean time series (docs/formats/time_series.md): what
+// `workability climate-from-series` writes, in two steps, so that tests and the validation
+// tables use the same code as the command:
+//   estimate_series_climate()  series -> SeriesClimateEstimate: the classified series, the
+//                              chains, each class's period, persistence and scatter counts
+//   series_climate_files()     the estimate -> the folder's files: climate.toml, states.csv,
+//                              transition_matrix.csv, [monthly_transition_matrices.csv],
+//                              scatter and persistence tables, state_series.csv (for replay),
+//                              series.csv, gaps.csv
+//   read_state_series()        state_series.csv back into a StateSeries (gaps kept as gaps)
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,17 +39,40 @@ struct SeriesClimateOptions {
   std::string provenance;                  ///< how the series was read (for climate.toml source)
 };
 
-struct SeriesClimate {
-  std::vector<std::pair<std::string, std::string>> files;  ///< name in the folder, content
-  std::vector<std::string> notes;                          ///< for notes.txt
-  StateSeries states;                                      ///< the classified series used
-  MarkovChain chain;                                       ///< the all-months chain written
-  std::vector<MarkovChain> monthly;                        ///< 12 when options.monthly
+/// Scatter counts of the series on the scatter's classes: all data, per calendar month, per year.
+struct SeriesScatter {
+  ScatterCounts all;
+  std::vector<ScatterCounts> by_month;  ///< [m - 1]: month m
+  int first_year = 0;
+  std::vector<ScatterCounts> by_year;   ///< [y - first_year]: year y
 };
 
-/// Builds the folder's files from a series (already read; resampled here to the climate step).
+/// What a series gives, before anything is written.
+struct SeriesClimateEstimate {
+  SeriesClimateOptions options;      ///< as given
+  double input_time_step_h = 0.0;    ///< the step of the series as read
+  TimeSeries series;                 ///< on the climate step (resampled when asked)
+  GapReport gaps;                    ///< of `series`
+  StateSeries states;                ///< `series` classified
+  MarkovChain chain;                 ///< all months
+  Eigen::VectorXd frequency;         ///< occupancy of the states among counted from-slots
+  std::vector<MarkovChain> monthly;  ///< 12 when options.monthly
+  /// Each class's representative period [s]: the class's mean Tz (Tp where the series has no
+  /// Tz); a class never seen takes the mean steepness Hs / T^2 of the nearest class seen. Empty
+  /// when the series has no period in any class.
+  std::vector<double> class_period_s;
+  std::vector<PersistenceStatistics> persistence;  ///< per threshold: all months, then months 1..12
+  std::optional<SeriesScatter> scatter;            ///< none without the scatter's period column
+  std::vector<std::string> notes;                  ///< for notes.txt
+};
+
+/// Estimates the climate from a series (already read; resampled here to the climate step).
 /// Throws InputError for bad options or data that cannot give the chosen chain.
-[[nodiscard]] SeriesClimate build_series_climate(const TimeSeries& series, const SeriesClimateOptions& options);
+[[nodiscard]] SeriesClimateEstimate estimate_series_climate(const TimeSeries& series, const SeriesClimateOptions& options);
+
+/// The folder's files (name in the folder, content), which the climate reader accepts
+/// (climate/io/climate_reader.hpp).
+[[nodiscard]] std::vector<std::pair<std::string, std::string>> series_climate_files(const SeriesClimateEstimate& estimate);
 
 /// Reads state_series.csv (columns time_utc, state): one row per slot with Hs; slots not listed
 /// are gaps. `state_count`: the climate's number of states; `time_step_h`: its step.
