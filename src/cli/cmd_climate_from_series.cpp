@@ -66,7 +66,7 @@ void run(const FromSeriesOptions& o, const workability::Progress& progress) {
   if (!fs::exists(input)) throw InputError(input, "", "input file not found");
   const std::string data_extension = fs::path(input).extension().string();
   const SeriesFormat format =
-      !o.format.empty() ? parse_series_format(o.format, "--format")
+      !o.format.empty() ? parse_series_format(o.format, "--format", "")
       : manifest        ? manifest->format
                         : (data_extension == ".dat" || data_extension == ".txt" ? SeriesFormat::ndbc : SeriesFormat::csv);
   SeriesReadOptions read;
@@ -88,10 +88,10 @@ void run(const FromSeriesOptions& o, const workability::Progress& progress) {
   if (read.columns.hs.empty()) throw InputError("--hs-column", "", "name the Hs column of the file (e.g. --hs-column hs)");
 
   SeriesClimateOptions options;
-  options.class_limits_m = parse_class_limits(o.classes, "--classes");
+  options.class_limits_m = parse_class_limits(o.classes, "--classes", "");
   options.time_step_s = o.dt.empty() ? 0 : parse_time_step(o.dt);
-  options.resample = parse_resample_rule(o.resample, "--resample");
-  options.chain = parse_chain_estimator(o.chain, "--chain");
+  options.resample = parse_resample_rule(o.resample, "--resample", "");
+  options.chain = parse_chain_estimator(o.chain, "--chain", "");
   options.monthly = o.monthly;
   options.estimate.min_row_transitions = o.min_row_transitions;
   options.estimate.min_row_exits = o.min_row_exits;

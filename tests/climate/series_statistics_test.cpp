@@ -69,7 +69,7 @@ TEST(Resample, BlockMeanNeverFillsAGapAndBlockStartTakesTheFirstValue) {
 }
 
 TEST(Classify, StatesFollowTheClassLimitsAndSegmentsSplitAtGaps) {
-  const auto limits = parse_class_limits("0,1,2", "--classes");
+  const auto limits = parse_class_limits("0,1,2", "--classes", "");
   EXPECT_EQ(state_of(limits, 0.0), 0);
   EXPECT_EQ(state_of(limits, 0.999), 0);
   EXPECT_EQ(state_of(limits, 1.0), 1);  // a limit belongs to the class above
@@ -85,8 +85,8 @@ TEST(Classify, StatesFollowTheClassLimitsAndSegmentsSplitAtGaps) {
   EXPECT_EQ(c.sum(), 2.0);
   EXPECT_EQ(c(0, 1), 1.0);
   EXPECT_EQ(c(2, 0), 1.0);
-  EXPECT_THROW((void)parse_class_limits("1,2,3", "--classes"), InputError);
-  EXPECT_THROW((void)parse_class_limits("0,2,1", "--classes"), InputError);
+  EXPECT_THROW((void)parse_class_limits("1,2,3", "--classes", ""), InputError);
+  EXPECT_THROW((void)parse_class_limits("0,2,1", "--classes", ""), InputError);
 }
 
 TEST(FullChain, CountingRecoversTheGeneratingMatrix) {

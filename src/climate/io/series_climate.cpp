@@ -15,10 +15,10 @@ namespace workability::climate::series {
 
 const char* to_string(ChainEstimator e) { return e == ChainEstimator::full ? "full" : "rothkopf"; }
 
-ChainEstimator parse_chain_estimator(const std::string& text, const std::string& field) {
+ChainEstimator parse_chain_estimator(const std::string& text, const std::string& file, const std::string& where) {
   if (text == "full") return ChainEstimator::full;
   if (text == "rothkopf") return ChainEstimator::rothkopf;
-  throw InputError(field, "", "expected full or rothkopf, got '" + text + "'");
+  throw InputError(file, where, "expected full or rothkopf, got '" + text + "'");
 }
 
 namespace {

@@ -22,7 +22,8 @@ namespace workability::climate::series {
 
 enum class ChainEstimator { full, rothkopf };
 [[nodiscard]] const char* to_string(ChainEstimator e);
-[[nodiscard]] ChainEstimator parse_chain_estimator(const std::string& text, const std::string& field);
+[[nodiscard]] ChainEstimator parse_chain_estimator(const std::string& text, const std::string& file,
+                                                   const std::string& where);
 
 struct SeriesClimateOptions {
   std::string name;                        ///< climate name (climate.toml)

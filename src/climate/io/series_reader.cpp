@@ -17,10 +17,10 @@ namespace workability::climate::series {
 
 const char* to_string(SeriesFormat f) { return f == SeriesFormat::ndbc ? "ndbc" : "csv"; }
 
-SeriesFormat parse_series_format(const std::string& text, const std::string& field) {
+SeriesFormat parse_series_format(const std::string& text, const std::string& file, const std::string& where) {
   if (text == "ndbc") return SeriesFormat::ndbc;
   if (text == "csv") return SeriesFormat::csv;
-  throw InputError(field, "", "expected ndbc or csv, got '" + text + "'");
+  throw InputError(file, where, "expected ndbc or csv, got '" + text + "'");
 }
 
 SeriesColumns ndbc_columns() {
@@ -133,7 +133,7 @@ SeriesManifest read_series_manifest(const std::string& path) {
                    "wind_column"});
   SeriesManifest m;
   m.file = toml.resolve(toml.string("file"));
-  m.format = parse_series_format(toml.optional_string("format").value_or("csv"), toml.field("format"));
+  m.format = parse_series_format(toml.optional_string("format").value_or("csv"), path, "field " + toml.field("format"));
   if (m.format == SeriesFormat::ndbc) m.columns = ndbc_columns();
   auto set = [&](const char* key, std::string& field) {
     if (auto v = toml.optional_string(key)) field = *v == "none" ? std::string() : *v;

@@ -19,7 +19,7 @@ namespace workability::climate::series {
 enum class SeriesFormat { ndbc, csv };
 [[nodiscard]] const char* to_string(SeriesFormat f);
 /// "ndbc" or "csv"; throws InputError naming `field` otherwise.
-[[nodiscard]] SeriesFormat parse_series_format(const std::string& text, const std::string& field);
+[[nodiscard]] SeriesFormat parse_series_format(const std::string& text, const std::string& file, const std::string& where);
 
 /// Column names in the file. Empty: not read (hs must be given). For NDBC files the time is
 /// built from the YY/YYYY MM DD hh [mm] columns and `time` is ignored.

@@ -16,10 +16,10 @@ namespace workability::climate::series {
 
 const char* to_string(ResampleRule r) { return r == ResampleRule::block_mean ? "block-mean" : "block-start"; }
 
-ResampleRule parse_resample_rule(const std::string& text, const std::string& field) {
+ResampleRule parse_resample_rule(const std::string& text, const std::string& file, const std::string& where) {
   if (text == "block-mean") return ResampleRule::block_mean;
   if (text == "block-start") return ResampleRule::block_start;
-  throw InputError(field, "", "expected block-mean or block-start, got '" + text + "'");
+  throw InputError(file, where, "expected block-mean or block-start, got '" + text + "'");
 }
 
 namespace {
@@ -84,11 +84,11 @@ TimeSeries resample(const TimeSeries& series, std::int64_t step_s, ResampleRule 
 
 // ---------------------------------------------------------------- classes
 
-std::vector<double> parse_class_limits(const std::string& text, const std::string& field) {
-  const std::vector<double> limits = csv::parse_number_list(text, field, csv::Order::strictly_ascending, "wave heights in m");
-  if (limits.size() < 2) throw InputError(field, "", "expected at least two class limits (two sea states), e.g. 0,1,2");
+std::vector<double> parse_class_limits(const std::string& text, const std::string& file, const std::string& where) {
+  const std::vector<double> limits = csv::parse_number_list(text, file, csv::Order::strictly_ascending, "wave heights in m");
+  if (limits.size() < 2) throw InputError(file, where, "expected at least two class limits (two sea states), e.g. 0,1,2");
   if (limits.front() != 0.0)
-    throw InputError(field, "", fmt::format("the first class limit must be 0 m (every wave height needs a class), got {}", limits.front()));
+    throw InputError(file, where, fmt::format("the first class limit must be 0 m (every wave height needs a class), got {}", limits.front()));
   return limits;
 }
 

@@ -37,7 +37,7 @@ enum class ResampleRule {
   block_start,  ///< the values of the block's first slot
 };
 [[nodiscard]] const char* to_string(ResampleRule r);
-[[nodiscard]] ResampleRule parse_resample_rule(const std::string& text, const std::string& field);
+[[nodiscard]] ResampleRule parse_resample_rule(const std::string& text, const std::string& file, const std::string& where);
 
 /// The series on step_s = k * series.step_s (k >= 1 whole; InputError naming `field` otherwise).
 /// Block j covers input slots [j k, (j + 1) k) counted from the series start; a trailing
@@ -50,7 +50,8 @@ enum class ResampleRule {
 // ---------------------------------------------------------------- sea-state classes
 /// Parses "0,1,2,3": class lower limits [m], ascending, the first 0; state i (0-based) is
 /// limits[i] <= Hs < limits[i + 1], the last class unbounded. InputError naming `field`.
-[[nodiscard]] std::vector<double> parse_class_limits(const std::string& text, const std::string& field);
+[[nodiscard]] std::vector<double> parse_class_limits(const std::string& text, const std::string& file,
+                                                     const std::string& where);
 /// The state (0-based) of a wave height.
 [[nodiscard]] int state_of(const std::vector<double>& lower_limits_m, double hs_m);
 
