@@ -50,13 +50,9 @@ void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, co
     w.cell(r.method).cell(r.mean_h).cell(r.std_h).cell(r.p10_h).cell(r.p50_h).cell(r.p90_h).cell(r.mean_interruptions)
         .cell(r.mean_downtime_h).cell(r.mean_penalty_h).cell(r.standard_error_h).cell(r.realisations).cell(r.unresolved_tail);
     w.end_row();
-    double cumulative = 0.0;
-    for (std::size_t k = 0; k < run.distribution.pmf.size(); ++k) {
-      cumulative += run.distribution.pmf[k];
-      if (run.distribution.pmf[k] == 0.0 && cumulative == 0.0) continue;
-      cdf.cell(month(run.start_month)).cell(r.method).cell(jobs::duration_at(run.distribution, k + 1)).cell(std::min(cumulative, 1.0));
+    for (const auto& [duration, probability] : cdf_points(run.distribution)) {
+      cdf.cell(month(run.start_month)).cell(r.method).cell(duration).cell(probability);
       cdf.end_row();
-      if (cumulative >= 1.0 - 1e-9) break;
     }
   }
   out.add(prefix + "job_duration_summary.csv", w.text());
@@ -104,15 +100,23 @@ void JobReport::add_monte_carlo(const jobs::SimulationResult& r) {
   cdfs_.emplace_back("monte-carlo", r.distribution);
 }
 
-std::string cdf_csv(const jobs::DurationDistribution& d) {
-  csv::Writer w({"duration_h", "probability_not_exceeded"});
+std::vector<std::pair<double, double>> cdf_points(const jobs::DurationDistribution& d) {
+  std::vector<std::pair<double, double>> points;
   double cumulative = 0.0;
   for (std::size_t k = 0; k < d.pmf.size(); ++k) {
     cumulative += d.pmf[k];
     if (d.pmf[k] == 0.0 && cumulative == 0.0) continue;  // durations that cannot occur
-    w.cell(jobs::duration_at(d, k + 1)).cell(std::min(cumulative, 1.0));
-    w.end_row();
+    points.emplace_back(jobs::duration_at(d, k + 1), std::min(cumulative, 1.0));
     if (cumulative >= 1.0 - 1e-9) break;
+  }
+  return points;
+}
+
+std::string cdf_csv(const jobs::DurationDistribution& d) {
+  csv::Writer w({"duration_h", "probability_not_exceeded"});
+  for (const auto& [duration, probability] : cdf_points(d)) {
+    w.cell(duration).cell(probability);
+    w.end_row();
   }
   return w.text();
 }

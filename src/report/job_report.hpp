@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/output_folder.hpp"
@@ -47,6 +48,9 @@ class JobReport {
   std::vector<std::pair<std::string, jobs::DurationDistribution>> cdfs_;
 };
 
+/// The CDF's points (duration [h], probability not exceeded), from the first possible duration
+/// up to P = 1 - 1e-9.
+[[nodiscard]] std::vector<std::pair<double, double>> cdf_points(const jobs::DurationDistribution& d);
 /// CSV text of a CDF: duration_h, probability_not_exceeded, up to P = 1 - 1e-9.
 [[nodiscard]] std::string cdf_csv(const jobs::DurationDistribution& d);
 

@@ -74,6 +74,17 @@ std::pair<double, double> first_crossing(const std::vector<double>& hs, const st
   return {last, tz.back()};
 }
 
+// The set's stop and resume limits along the table's periods at heading ih; the resume limit
+// never above the stop limit.
+std::pair<std::vector<double>, std::vector<double>> set_limit_curves(const LimitTable& table, std::size_t ih) {
+  std::vector<double> stop, resume;
+  for (std::size_t ip = 0; ip < table.period_s.size(); ++ip) {
+    stop.push_back(table.set_stop_hs_m(ih, ip));
+    resume.push_back(std::min(table.set_resume_hs_m(ih, ip), stop.back()));
+  }
+  return {stop, resume};
+}
+
 }  // namespace
 
 std::vector<double> representative_hs_m(const std::vector<climate::SeaStateClass>& states) {
@@ -109,11 +120,7 @@ JobLimit job_limit_on_states(const LimitTable& table, std::size_t ih, const std:
   const auto [lo, hi] = std::minmax_element(tz.begin(), tz.end());
   if (table.period_s.empty() || *lo < table.period_s.front() - 1e-9 || *hi > table.period_s.back() + 1e-9)
     throw std::invalid_argument("job_limit_on_states: the table's periods must cover the states' Tz");
-  std::vector<double> stop, resume;
-  for (std::size_t ip = 0; ip < table.period_s.size(); ++ip) {
-    stop.push_back(table.set_stop_hs_m(ih, ip));
-    resume.push_back(std::min(table.set_resume_hs_m(ih, ip), stop.back()));
-  }
+  const auto [stop, resume] = set_limit_curves(table, ih);
   JobLimit j;
   std::tie(j.stop_hs_m, j.stop_tz_s) = first_crossing(hs, tz, table.period_s, stop);
   std::tie(j.resume_hs_m, j.resume_tz_s) = first_crossing(hs, tz, table.period_s, resume);
@@ -129,11 +136,7 @@ StepLimits step_limits(const LimitTable& table, std::size_t ih, const climate::s
   out.resume_hs_m.assign(series.size(), nan);
   if (series.tz_s.empty()) return out;
   const auto& p = table.period_s;
-  std::vector<double> stop, resume;
-  for (std::size_t ip = 0; ip < p.size(); ++ip) {
-    stop.push_back(table.set_stop_hs_m(ih, ip));
-    resume.push_back(std::min(table.set_resume_hs_m(ih, ip), stop.back()));
-  }
+  const auto [stop, resume] = set_limit_curves(table, ih);
   for (std::size_t t = 0; t < series.size(); ++t) {
     if (!series.tz_s[t] || !series.hs_m[t]) continue;
     const double tz = *series.tz_s[t];

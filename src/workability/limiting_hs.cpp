@@ -110,10 +110,16 @@ double ratio_iteration(const std::function<double(double)>& value_at, double lim
 
 }  // namespace
 
+namespace {
+
+// Numbers vary from sea state to sea state, so a message's kind is its text up to the first digit.
+std::string kind_of(const std::string& message) { return message.substr(0, message.find_first_of("0123456789")); }
+
+}  // namespace
+
 void LimitDiagnostics::add(const std::string& message) {
-  // Numbers vary from sea state to sea state, so the kind is the text up to its first digit;
-  // the first full message is kept as the example.
-  auto& entry = by_kind[message.substr(0, message.find_first_of("0123456789"))];
+  // The first full message of a kind is kept as the example.
+  auto& entry = by_kind[kind_of(message)];
   if (entry.first == 0) entry.second = message;
   ++entry.first;
 }
@@ -238,7 +244,7 @@ LimitTable limiting_hs(const response::RaoSet& raos, const operability::Criteria
           // One count per sea-state cell and kind of message, however often the search asked.
           std::sort(said.begin(), said.end());
           said.erase(std::unique(said.begin(), said.end(), [](const std::string& a, const std::string& b) {
-                       return a.substr(0, a.find_first_of("0123456789")) == b.substr(0, b.find_first_of("0123456789"));
+                       return kind_of(a) == kind_of(b);
                      }), said.end());
           for (const auto& m : said) table.diagnostics.add(m);
           continue;

@@ -57,17 +57,10 @@ TEST(JobLimit, RefinedChainLumpsBackToTheOriginalChain) {
     EXPECT_GE(q.minCoeff(), 0.0);
     EXPECT_LT((lumped(q, refined.original_state, p.rows()) - p).cwiseAbs().maxCoeff(), 1e-13) << limits[0];
     // Occurrences and crossing rates at every original limit are those of the original chain.
-    const Eigen::VectorXd pi = climate::stationary_distribution(q);
     const climate::LimitCharacteristics original(p, c.states, "test");
     for (std::size_t k = 1; k < c.states.size(); ++k) {
       const double edge = c.states[k].hs_lower_m;
-      double below = 0.0, crossing = 0.0;
-      for (Eigen::Index i = 0; i < q.rows(); ++i) {
-        if (refined.states[static_cast<std::size_t>(i)].hs_upper_m > edge + 1e-9) continue;
-        below += pi(i);
-        for (Eigen::Index j = 0; j < q.rows(); ++j)
-          if (refined.states[static_cast<std::size_t>(j)].hs_lower_m >= edge - 1e-9) crossing += pi(i) * q(i, j);
-      }
+      const auto [below, crossing] = test::fraction_and_crossings(q, refined.states, edge);
       EXPECT_NEAR(below, original.workable_fraction(edge), 1e-12) << "edge " << edge;
       EXPECT_NEAR(crossing, original.periods_per_step(edge), 1e-12) << "edge " << edge;
     }
@@ -82,14 +75,7 @@ TEST(JobLimit, RefinedChainHasTheInterpolatedOccurrenceAndCrossingRateAtTheCut) 
     const Eigen::MatrixXd q = climate::refine_transition(c.chain->transition, c.states, {h}, "test", "test", notes);
     EXPECT_TRUE(notes.empty()) << h << ": " << (notes.empty() ? "" : notes.front());
     const auto refined = climate::refined_states(c.states, {h});
-    const Eigen::VectorXd pi = climate::stationary_distribution(q);
-    double below = 0.0, crossing = 0.0;
-    for (Eigen::Index i = 0; i < q.rows(); ++i) {
-      if (refined.states[static_cast<std::size_t>(i)].hs_upper_m > h + 1e-9) continue;
-      below += pi(i);
-      for (Eigen::Index j = 0; j < q.rows(); ++j)
-        if (refined.states[static_cast<std::size_t>(j)].hs_lower_m >= h - 1e-9) crossing += pi(i) * q(i, j);
-    }
+    const auto [below, crossing] = test::fraction_and_crossings(q, refined.states, h);
     EXPECT_NEAR(below, ch.workable_fraction(h), 1e-12) << h;
     EXPECT_NEAR(crossing, ch.periods_per_step(h), 1e-12) << h;
   }

@@ -46,20 +46,6 @@ DurationDistribution exact_on_chain(const JobModel& model, const Eigen::MatrixXd
   return exact_distribution(job, climate::stationary_process(chain), climate::stationary_distribution(p));
 }
 
-// Workable fraction and upward crossings of `limit` per step of a chain on `classes`.
-std::pair<double, double> fraction_and_crossings(const Eigen::MatrixXd& p, const std::vector<climate::SeaStateClass>& classes,
-                                                 double limit) {
-  const Eigen::VectorXd pi = climate::stationary_distribution(p);
-  double f = 0.0, n = 0.0;
-  for (Eigen::Index i = 0; i < p.rows(); ++i) {
-    if (classes[static_cast<std::size_t>(i)].hs_upper_m > limit + 1e-9) continue;
-    f += pi(i);
-    for (Eigen::Index j = 0; j < p.rows(); ++j)
-      if (classes[static_cast<std::size_t>(j)].hs_lower_m >= limit - 1e-9) n += pi(i) * p(i, j);
-  }
-  return {f, n};
-}
-
 std::vector<climate::SeaStateClass> classes_of(const std::vector<double>& lower) {
   std::vector<climate::SeaStateClass> out;
   for (std::size_t i = 0; i < lower.size(); ++i) {
@@ -140,7 +126,7 @@ std::vector<Candidate> compare_candidates(const TimeSeries& series, const std::v
     const auto states = classify(series, fine);
     const auto chain = full_chain(total_counts(count_transitions_by_month(states)), dt, "fine").chain;
     const auto classes = classes_of(fine);
-    const auto [f, n] = fraction_and_crossings(chain.transition, classes, limit);
+    const auto [f, n] = test::fraction_and_crossings(chain.transition, classes, limit);
     const auto d = exact_on_chain(model, chain.transition, dt, classes, limit);
     out.push_back(make("counted with the limit among the edges (reference)", f, f / n * dt, mean_h(d), quantile_h(d, 0.9)));
   }
@@ -153,7 +139,7 @@ std::vector<Candidate> compare_candidates(const TimeSeries& series, const std::v
   const double fa = ch.workable_fraction(coarse_classes[k].hs_lower_m), fb = ch.workable_fraction(coarse_classes[k].hs_upper_m);
   const double fh = ch.workable_fraction(limit), x = fh - fa;
   auto add_chain = [&](const std::string& name, const Eigen::MatrixXd& p) {
-    const auto [f, n] = fraction_and_crossings(p, refined.states, limit);
+    const auto [f, n] = test::fraction_and_crossings(p, refined.states, limit);
     const auto d = exact_on_chain(model, p, dt, refined.states, limit);
     out.push_back(make(name, f, f / n * dt, mean_h(d), quantile_h(d, 0.9)));
   };
@@ -216,7 +202,7 @@ std::vector<Candidate> compare_candidates(const TimeSeries& series, const std::v
     for (const double edge : {coarse_classes[k].hs_lower_m, coarse_classes[k].hs_upper_m}) {
       const auto dc = exact_on_chain(model, coarse.transition, dt, coarse_classes, edge);
       const auto df = exact_on_chain(model, fine_chain.transition, dt, classes_of(fine), edge);
-      const auto [f, n] = fraction_and_crossings(coarse.transition, coarse_classes, edge);
+      const auto [f, n] = test::fraction_and_crossings(coarse.transition, coarse_classes, edge);
       Candidate c = make(fmt::format("coarse chain at its edge {:g} m against the fine chain there", edge), f, f / n * dt,
                          mean_h(dc), quantile_h(dc, 0.9));
       c.against_fine_edge = {mean_h(df), quantile_h(df, 0.9)};
