@@ -8,11 +8,28 @@ project(workability VERSION 0.1.0 LANGUAGES CXX)
 option(WORKABILITY_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(WORKABILITY_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WORKABILITY_BUILD_BENCH "Build the Google Benchmark programs when Google Benchmark is found" ON)
+option(WORKABILITY_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+option(WORKABILITY_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz.sh)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Sanitizers apply to every target, dependencies' headers included, so that a fault anywhere in
+# our code stops the run (no recovery: a UBSan finding fails the test that hit it).
+if(WORKABILITY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The fuzz targets need every library instrumented for coverage (libFuzzer's -fsanitize=fuzzer
+# on the targets themselves, fuzzer-no-link on the rest).
+if(WORKABILITY_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WORKABILITY_FUZZ needs clang (CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)                      # header-only Boost.Random
@@ -79,6 +96,10 @@ target_link_libraries(workability PRIVATE workability_lib CLI11::CLI11 toml11::t
 if(WORKABILITY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(WORKABILITY_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(WORKABILITY_BUILD_BENCH)

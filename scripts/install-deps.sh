@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-random-dev libsundials-dev libnlopt-cxx-dev
   libcli11-dev libtoml11-dev libfmt-dev libnetcdf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
