@@ -147,7 +147,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--method", o->method, "exact, monte-carlo, both, replay (the climate's historical series) or exact+replay")->check(CLI::IsMember({"exact", "monte-carlo", "both", "replay", "exact+replay"}));
       sub.add_option("--realisations", o->realisations, "Monte Carlo realisations (1 .. 100000000)")->check(CLI::Range(std::size_t{1}, std::size_t{100'000'000}));
       sub.add_option("--seed", o->seed, "Monte Carlo seed: realisation k uses stream (seed, k)");
-      sub.add_option("--threads", o->threads, "Threads (0: all cores; results do not depend on it)")->check(CLI::NonNegativeNumber);
+      workability::cli::add_threads_option(sub, o->threads, "Threads (results do not depend on it)");
       sub.add_option("--start-state", o->start_state, "Start in this state (1-based) instead of the stationary climate (with --workable-states)");
       sub.add_option("--start-month", o->start_month, "Start on the 1st of this month (1..12, jan..dec), a list, or 'all' (one row per month); needs monthly chains");
       sub.add_option("--out", o->out, "Output folder")->required();

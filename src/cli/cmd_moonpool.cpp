@@ -35,33 +35,6 @@ struct MoonpoolOptions {
   std::string out;
 };
 
-std::vector<double> parse_periods(const std::string& text) {
-  using workability::InputError;
-  std::vector<double> out;
-  if (text.find(':') != std::string::npos) {
-    std::vector<double> parts;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ':')) {
-      const auto v = workability::csv::to_number(workability::csv::trim(item));
-      if (!v) throw InputError("--periods", "", "expected FROM:STEP:TO in seconds, got '" + text + "'");
-      parts.push_back(*v);
-    }
-    if (parts.size() != 3 || !(parts[0] > 0.0) || !(parts[1] > 0.0) || !(parts[2] >= parts[0]))
-      throw InputError("--periods", "", "expected FROM:STEP:TO with 0 < FROM <= TO and STEP > 0, got '" + text + "'");
-    const auto n = static_cast<long>(std::floor((parts[2] - parts[0]) / parts[1] + 1e-6));
-    for (long k = 0; k <= n; ++k) out.push_back(parts[0] + static_cast<double>(k) * parts[1]);
-  } else {
-    out = workability::csv::parse_number_list(text, "--periods", workability::csv::Order::any, "periods > 0 in seconds");
-    for (double v : out)
-      if (!(v > 0.0)) throw InputError("--periods", "", fmt::format("expected comma-separated periods > 0 in seconds, got '{}'", v));
-  }
-  std::sort(out.begin(), out.end());
-  if (std::adjacent_find(out.begin(), out.end()) != out.end())
-    throw InputError("--periods", "", "periods must be distinct");
-  return out;
-}
-
 void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progress) {
   using namespace workability;
   namespace mp = response::moonpool;
@@ -71,7 +44,6 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
       throw InputError("--amplitude-m", "", fmt::format("wave amplitudes must be > 0 m, got {}", a));
   for (double h : o.heading_deg)
     if (!std::isfinite(h)) throw InputError("--heading-deg", "", "headings must be finite numbers in degrees");
-  if (o.threads < 0) throw InputError("--threads", "", "expected 0 (all cores) or a positive count");
 
   const hydro::VesselModel vessel = hydro::read_vessel(o.vessel);
   const std::string manifest_path = vessel.folder + "/vessel.toml";
@@ -80,7 +52,8 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
     throw InputError(manifest_path, "field moonpool", "missing table [moonpool] (docs/formats/moonpool.md)");
 
   // Frequencies ascending (periods descending), headings ascending, for the hydrodynamics.
-  const std::vector<double> periods = parse_periods(o.periods);
+  const std::vector<double> periods =
+      workability::csv::parse_number_grid(o.periods, "--periods", mp::max_moonpool_periods, "periods in seconds");
   std::vector<double> omega;
   for (auto it = periods.rbegin(); it != periods.rend(); ++it) omega.push_back(2.0 * std::numbers::pi / *it);
   std::vector<double> headings;
@@ -145,7 +118,7 @@ const bool registered = workability::cli::register_command(
           ->required()
           ->delimiter(',');
       sub.add_option("--periods", o->periods, "Wave periods in s: P,P,... or FROM:STEP:TO (default 3:0.3333:16, 40 periods)");
-      sub.add_option("--threads", o->threads, "Worker threads (0: all cores)");
+      workability::cli::add_threads_option(sub, o->threads, "Worker threads");
       sub.add_option("--out", o->out, "Output folder")->required();
       return [o, &globals] { run_moonpool(*o, globals.progress()); };
     });

@@ -29,6 +29,14 @@ struct CommandEntry {
   CommandSetup setup;
 };
 
+/// The largest --threads: more than any machine this runs on, few enough to refuse a typo.
+inline constexpr int max_threads = 1024;
+/// Declares --threads (0: all cores) with its bounds, the same in every command.
+inline CLI::Option* add_threads_option(CLI::App& sub, int& threads, const std::string& description) {
+  return sub.add_option("--threads", threads, description + " (0: all cores, at most 1024)")
+      ->check(CLI::Range(0, max_threads));
+}
+
 /// Registers a command; returns true so that a file can register at static initialisation:
 ///   const bool registered = register_command("jobs", "...", [](CLI::App& sub, ...) {...});
 bool register_command(std::string name, std::string description, CommandSetup setup);

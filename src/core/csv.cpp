@@ -1,5 +1,6 @@
 #include "core/csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace workability::csv {
 
@@ -55,7 +57,42 @@ std::vector<double> parse_number_list(std::string_view text, const std::string& 
   return values;
 }
 
+std::vector<double> parse_number_grid(std::string_view text, const std::string& field, std::size_t max_count,
+                                      std::string_view what) {
+  std::vector<double> out;
+  if (text.find(':') != std::string_view::npos) {
+    std::vector<double> parts;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      const std::size_t end = std::min(text.find(':', start), text.size());
+      const auto v = to_number(trim(text.substr(start, end - start)));
+      if (!v) throw InputError(field, "", fmt::format("expected FROM:STEP:TO in {}, got '{}'", what, text));
+      parts.push_back(*v);
+      start = end + 1;
+    }
+    if (parts.size() != 3 || !(parts[0] > 0.0) || !(parts[1] > 0.0) || !(parts[2] >= parts[0]))
+      throw InputError(field, "",
+                       fmt::format("expected FROM:STEP:TO with 0 < FROM <= TO and STEP > 0, got '{}'", text));
+    const double count = std::floor((parts[2] - parts[0]) / parts[1] + 1e-6) + 1.0;
+    if (count > static_cast<double>(max_count))
+      throw InputError(field, "", fmt::format("'{}' gives {:.4g} values, more than the {} allowed", text, count, max_count));
+    for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k)
+      out.push_back(parts[0] + static_cast<double>(k) * parts[1]);
+  } else {
+    out = parse_number_list(text, field, Order::any, what);
+    for (double v : out)
+      if (!(v > 0.0)) throw InputError(field, "", fmt::format("expected {} > 0, got '{}'", what, v));
+    if (out.size() > max_count)
+      throw InputError(field, "", fmt::format("{} values, more than the {} allowed", out.size(), max_count));
+  }
+  std::sort(out.begin(), out.end());
+  if (std::adjacent_find(out.begin(), out.end()) != out.end())
+    throw InputError(field, "", fmt::format("the {} must be distinct", what));
+  return out;
+}
+
 Table parse(std::string_view text, const std::string& path) {
+  text = without_byte_order_mark(text);
   Table table;
   table.path = path;
   std::size_t line_number = 0;
@@ -86,11 +123,7 @@ Table parse(std::string_view text, const std::string& path) {
 }
 
 Table read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file (missing or unreadable)");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path);
+  return parse(read_text_file(path, "a CSV file"), path);
 }
 
 std::optional<std::size_t> Table::find_column(std::string_view name) const {

@@ -55,6 +55,12 @@ enum class Order { any, strictly_ascending };
 [[nodiscard]] std::vector<double> parse_number_list(std::string_view text, const std::string& field,
                                                     Order order = Order::any, std::string_view what = "numbers");
 
+/// A grid of positive values from "V,V,..." or "FROM:STEP:TO" (FROM, FROM+STEP, ... up to TO),
+/// ascending and distinct, with at most `max_count` values: a range that would give more is
+/// refused at once with the count it would give (docs/formats/limits.md). Errors name `field`.
+[[nodiscard]] std::vector<double> parse_number_grid(std::string_view text, const std::string& field,
+                                                    std::size_t max_count, std::string_view what = "numbers");
+
 /// Builds CSV text: header first, then rows. Numbers are written with up to 10 significant
 /// digits; writing a NaN or an infinity throws std::logic_error (none may reach a report).
 class Writer {

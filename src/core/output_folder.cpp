@@ -4,7 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -23,6 +28,11 @@ const std::string& checked_file_name(const std::string& name, const std::string&
 }
 
 void OutputFolder::add(std::string name, std::string content) {
+  // Names are built by the program from checked parts; a path that leaves the folder is a bug.
+  const std::filesystem::path relative(name);
+  if (name.empty() || relative.is_absolute() ||
+      std::any_of(relative.begin(), relative.end(), [](const auto& part) { return part == ".." || part == "."; }))
+    throw std::logic_error("OutputFolder::add: '" + name + "' is not a relative path inside the folder");
   for (auto& [existing, text] : files_)
     if (existing == name) {
       text = std::move(content);
@@ -38,36 +48,106 @@ std::vector<std::string> OutputFolder::file_names() const {
   return names;
 }
 
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Removes a staging or set-aside folder when the commit does not get to the end.
+class RemoveOnExit {
+ public:
+  explicit RemoveOnExit(fs::path path) : path_(std::move(path)) {}
+  ~RemoveOnExit() {
+    if (path_.empty()) return;
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  RemoveOnExit(const RemoveOnExit&) = delete;
+  RemoveOnExit& operator=(const RemoveOnExit&) = delete;
+  void release() { path_.clear(); }
+
+ private:
+  fs::path path_;
+};
+
+/// A sibling of `target` that no other run uses: ".NAME.KIND-PID-N".
+fs::path sibling(const fs::path& target, const std::string& kind) {
+  static int counter = 0;
+  return target.parent_path() / fmt::format(".{}.{}-{}-{}", target.filename().string(), kind, ::getpid(), ++counter);
+}
+
+}  // namespace
+
 void OutputFolder::commit() {
-  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path target = fs::path(folder_).lexically_normal();
+  if (target.has_filename() == false) target = target.parent_path();  // "out/" names "out"
+  if (target.empty() || target == "." || target == ".." || target.filename() == "..")
+    throw InputError(folder_, "", "cannot be the output folder: name a new folder (e.g. out/run1)");
+
+  // Decide first whether the folder may be written at all, before anything is created.
+  bool replace = false;
+  const fs::file_status status = fs::symlink_status(target, ec);
+  if (fs::exists(status)) {
+    if (!fs::is_directory(status))
+      throw InputError(folder_, "", "exists and is not a folder; name a new output folder");
+    const bool empty = fs::is_empty(target, ec);
+    if (ec) throw InputError(folder_, "", "cannot read the output folder: " + ec.message());
+    if (!empty) {
+      if (!fs::is_regular_file(target / output_marker_file))
+        throw InputError(folder_, "",
+                         "exists and holds files that are not an earlier Workability output; name a new or empty "
+                         "output folder (nothing was written)");
+      replace = true;
+    }
+  }
+
   auto files = files_;
   if (!notes_.empty()) {
     std::string text;
     for (const auto& line : notes_) text += line + '\n';
     files.emplace_back("notes.txt", std::move(text));
   }
-  std::vector<std::pair<fs::path, fs::path>> renames;
-  std::error_code ec;
-  // First write every file under a temporary name; only when all are written, rename them.
-  for (const auto& [name, text] : files) {
-    const fs::path target = fs::path(folder_) / name;
+  files.emplace_back(output_marker_file, "Written by workability " WORKABILITY_VERSION
+                                         "; a later run may replace this folder whole.\n");
+
+  if (!target.parent_path().empty()) {
     fs::create_directories(target.parent_path(), ec);
-    if (ec) throw InputError(folder_, "", "cannot create the output folder: " + ec.message());
-    const fs::path temporary = target.string() + ".tmp";
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (ec) throw InputError(folder_, "", "cannot create the output folder's parent: " + ec.message());
+  }
+  const fs::path staging = sibling(target, "staging");
+  RemoveOnExit remove_staging(staging);
+  fs::create_directory(staging, ec);
+  if (ec) throw InputError(folder_, "", "cannot create the output folder: " + ec.message());
+  for (const auto& [name, text] : files) {
+    const fs::path file = staging / name;
+    fs::create_directories(file.parent_path(), ec);
+    if (ec) throw InputError((target / name).string(), "", "cannot create the folder: " + ec.message());
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
-    if (!out) {
-      for (const auto& [t, _] : renames) fs::remove(t, ec);
-      fs::remove(temporary, ec);
-      throw InputError(target.string(), "", "cannot write the output file");
+    if (!out) throw InputError((target / name).string(), "", "cannot write the output file");
+  }
+
+  // One rename puts the new folder in place. An earlier output is set aside first and removed
+  // only once the new one is in place; if the rename fails it is put back.
+  if (replace) {
+    const fs::path previous = sibling(target, "previous");
+    fs::rename(target, previous, ec);
+    if (ec) throw InputError(folder_, "", "cannot replace the earlier output: " + ec.message());
+    fs::rename(staging, target, ec);
+    if (ec) {
+      std::error_code restore;
+      fs::rename(previous, target, restore);
+      throw InputError(folder_, "", "cannot put the output folder in place: " + ec.message());
     }
-    renames.emplace_back(temporary, target);
+    remove_staging.release();
+    fs::remove_all(previous, ec);  // the new output is in place; a leftover here is harmless
+    return;
   }
-  for (const auto& [temporary, target] : renames) {
-    fs::rename(temporary, target, ec);
-    if (ec) throw InputError(target.string(), "", "cannot rename the output file into place: " + ec.message());
-  }
+  if (fs::exists(target)) fs::remove(target, ec);  // an empty folder
+  fs::rename(staging, target, ec);
+  if (ec) throw InputError(folder_, "", "cannot put the output folder in place: " + ec.message());
+  remove_staging.release();
 }
 
 }  // namespace workability

@@ -1,6 +1,7 @@
 // All-or-nothing output: a command stages every file it will write, and commits them at the
-// end. Each file is written under a temporary name in the folder and renamed into place, so a
-// failing run leaves no partial file behind (docs/architecture.md, "Errors").
+// end as one step. The files are written into a hidden staging folder beside the output folder,
+// which one rename then puts in place; a failure at any point removes the staging folder and
+// leaves the output folder as it was (docs/architecture.md, "Errors").
 #pragma once
 
 #include <string>
@@ -14,6 +15,9 @@ namespace workability {
 /// the name; InputError(file, where) naming the rule otherwise.
 [[nodiscard]] const std::string& checked_file_name(const std::string& name, const std::string& file, const std::string& where);
 
+/// The file every output folder holds, so that a later run knows it may replace the folder.
+inline constexpr const char* output_marker_file = ".workability-output";
+
 class OutputFolder {
  public:
   explicit OutputFolder(std::string folder) : folder_(std::move(folder)) {}
@@ -25,8 +29,11 @@ class OutputFolder {
   void note(std::string line) { notes_.push_back(std::move(line)); }
   [[nodiscard]] const std::vector<std::string>& notes() const { return notes_; }
 
-  /// Creates the folder and writes every staged file (notes.txt too when there are notes).
-  /// Throws InputError naming the folder when it cannot be written.
+  /// Writes every staged file (notes.txt too when there are notes, and the marker file) and puts
+  /// the folder in place. The folder must be new, empty, or an earlier output of this program
+  /// (it holds the marker file), which it then replaces whole; anything else is refused, so a
+  /// user's own files are never overwritten or mixed with results. Throws InputError naming the
+  /// folder when it cannot be written; nothing is left behind then.
   void commit();
   [[nodiscard]] const std::string& folder() const { return folder_; }
   [[nodiscard]] std::vector<std::string> file_names() const;

@@ -9,6 +9,7 @@
 #include <toml.hpp>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace workability {
 
@@ -50,11 +51,7 @@ TomlTable TomlTable::parse(const std::string& text, const std::string& path) {
 }
 
 TomlTable TomlTable::read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file (missing or unreadable)");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse(buffer.str(), path);
+  return parse(read_text_file(path, "a TOML file"), path);
 }
 
 std::string TomlTable::field(std::string_view key) const {

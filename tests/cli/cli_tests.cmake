@@ -71,7 +71,7 @@ add_test(NAME cli.study_strip_theory_against_the_panel_method
          COMMAND sh -c "${WK} -q study ${PROJECT_SOURCE_DIR}/reports/dsv-hydrodynamics.toml --out ${CLI_OUT}/study_hydro && cat ${CLI_OUT}/study_hydro/study_summary.csv && grep -c '3-D panel method on 48 frequencies' ${CLI_OUT}/study_hydro/notes.txt")
 set_tests_properties(cli.study_strip_theory_against_the_panel_method PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "dsv-80-strip,180,[0-9.]+,[^\n]*\n.*dsv-80-panel,90,[0-9.]+,[^\n]*\n1\n")
-workability_cli_error(missing_criteria "nowhere.toml: cannot open the criteria file" limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${BADC}/nowhere.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv)
+workability_cli_error(missing_criteria "nowhere.toml: no such file \\(expected a criteria file here\\)" limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${BADC}/nowhere.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv)
 
 # Jobs at a limiting Hs (docs/method.md, "Job limits"): on a class edge the chain's own answer;
 # between edges, with a resume limit, by both methods.

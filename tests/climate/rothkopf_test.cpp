@@ -163,7 +163,7 @@ TEST(ClimateReader, BadInputGetsOneLineNamingFileAndField) {
   EXPECT_NE(expect_climate_error("negative", manifest_matrix, {{"s.csv", states2}, {"m.csv", "state,1,2\n1,1.1,-0.1\n2,0.5,0.5\n"}})
                 .find("outside [0, 1]"),
             std::string::npos);
-  EXPECT_NE(expect_climate_error("missing", manifest_matrix, {{"s.csv", states2}}).find("m.csv: cannot open"), std::string::npos);
+  EXPECT_NE(expect_climate_error("missing", manifest_matrix, {{"s.csv", states2}}).find("m.csv: no such file"), std::string::npos);
   EXPECT_NE(expect_climate_error("negh", manifest_matrix,
                                  {{"s.csv", "state,hs_lower_m,hs_upper_m\n1,-1,1\n2,1,\n"}, {"m.csv", "state,1,2\n1,0.9,0.1\n2,0.5,0.5\n"}})
                 .find("negative wave height"),

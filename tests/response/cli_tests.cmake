@@ -23,7 +23,7 @@ endif()
 
 file(WRITE ${CMAKE_BINARY_DIR}/cli_test_input/raos/not_netcdf.nc "not a netCDF file\n")
 add_test(NAME cli.error_raos_missing_wamit_files
-         COMMAND ${RAOS_EXPECT_ERROR} "nowhere/tanker\\.frc: cannot open the file" ${RAOS_OUT}/error_missing --
+         COMMAND ${RAOS_EXPECT_ERROR} "nowhere/tanker\\.frc: no such file" ${RAOS_OUT}/error_missing --
                  ${RAOS_WK} raos --wamit ${CMAKE_BINARY_DIR}/nowhere/tanker --out ${RAOS_OUT}/error_missing)
 add_test(NAME cli.error_raos_not_netcdf
          COMMAND ${RAOS_EXPECT_ERROR} "not_netcdf\\.nc: cannot open as netCDF" ${RAOS_OUT}/error_nc --

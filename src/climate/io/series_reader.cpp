@@ -11,6 +11,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 #include "core/toml_file.hpp"
 
 namespace workability::climate::series {
@@ -153,8 +154,7 @@ SeriesManifest read_series_manifest(const std::string& path) {
 }
 
 TimeSeries read_ndbc(const std::string& path, const SeriesReadOptions& options) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the file");
+  std::istringstream in(read_text_file(path, "an NDBC file"));
   const SeriesColumns& columns = options.columns;
   if (columns.hs.empty()) throw InputError(path, "--hs-column", "the Hs column must be named");
   std::string text;

@@ -11,6 +11,7 @@
 #include <netcdf.h>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace workability::hydro {
 namespace {
@@ -19,6 +20,7 @@ namespace {
 class NcFile {
  public:
   explicit NcFile(const std::string& path) : path_(path) {
+    require_input_file(path, "a Capytaine netCDF file");
     const int status = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (status != NC_NOERR) throw InputError(path, "", std::string("cannot open as netCDF: ") + nc_strerror(status));
   }

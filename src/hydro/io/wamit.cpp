@@ -11,6 +11,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace workability::hydro {
 namespace {
@@ -26,8 +27,7 @@ struct Line {
 bool exists(const std::string& path) { return std::filesystem::is_regular_file(path); }
 
 std::vector<Line> read_lines(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "cannot open the file (expected a WAMIT file here)");
+  std::istringstream in(read_text_file(path, "a WAMIT file"));
   std::vector<Line> lines;
   std::string text;
   std::size_t n = 0;
@@ -183,7 +183,7 @@ WamitConstants read_wamit_constants(const std::string& prefix, const WamitReadOp
   }
   const std::string out = prefix + ".out";
   if (exists(out)) {
-    std::ifstream in(out);
+    std::istringstream in(read_text_file(out, "a WAMIT .out file"));
     std::string text;
     while (std::getline(in, text)) {
       if (auto v = numbers_after(text, "Gravity:"); !v.empty()) g_out = v[0];

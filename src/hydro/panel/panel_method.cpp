@@ -317,6 +317,25 @@ std::vector<std::string> validate(const PanelMethodOptions& o) {
   return e;
 }
 
+double panel_solver_bytes(std::size_t panels, int threads) {
+  // Four real Rankine matrices shared by all frequencies, then per thread four complex
+  // matrices and the complex system being factorised.
+  const double n2 = static_cast<double>(panels) * static_cast<double>(panels);
+  return n2 * (4.0 * 8.0 + static_cast<double>(std::max(threads, 1)) * 5.0 * 16.0);
+}
+
+namespace {
+void require_solvable_mesh(double panels, const PanelMethodOptions& options, const std::string& where) {
+  if (panels <= static_cast<double>(max_panels_per_half)) return;
+  const int threads = thread_count(options.threads, options.omega_rad_s.size());
+  throw InputError(where + "/vessel.toml", "field hydrodynamics.panel_size_m",
+                   fmt::format("{:g} m gives about {:.0f} panels per half hull, more than the {} the dense solver takes "
+                               "(it would need about {:.0f} GiB); use a coarser panel size",
+                               options.panel_size_m, panels, max_panels_per_half,
+                               panel_solver_bytes(static_cast<std::size_t>(std::min(panels, 1e9)), threads) / (1024.0 * 1024.0 * 1024.0)));
+}
+}  // namespace
+
 double first_irregular_frequency(const panel::HullMesh& mesh, double draught_m, double g) {
   const double l = mesh.waterline_length_m, b = mesh.waterline_breadth_m;
   if (!(l > 0.0) || !(b > 0.0)) return std::numeric_limits<double>::infinity();
@@ -327,8 +346,14 @@ double first_irregular_frequency(const panel::HullMesh& mesh, double draught_m, 
 HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOptions& options) {
   const std::string where = vessel.folder.empty() ? vessel.name : vessel.folder;
   throw_if_invalid(validate(options), where, "panel method options");
+  // A first estimate from the main dimensions (half girth about T + B/2) refuses absurd sizes
+  // before meshing; the mesh's own count decides.
+  const double size = options.panel_size_m;
+  require_solvable_mesh(0.25 * (vessel.lpp_m / size) * ((vessel.draught_m + 0.5 * vessel.breadth_m) / size), options,
+                        where);
   const HullMesh mesh = port_half_mesh(vessel, options.panel_size_m, options.waterline_refinement);
   if (mesh.panels.empty()) throw InputError(where, "hull.sections", "no immersed section to panel");
+  require_solvable_mesh(static_cast<double>(mesh.panels.size()), options, where);
   const double w_irr = first_irregular_frequency(mesh, vessel.draught_m, options.g_m_s2);
   using IF = IrregularFrequencies;
   const double limit = 0.95 * w_irr;
@@ -380,6 +405,7 @@ HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOption
     const HullMesh graded = port_half_mesh(vessel, options.panel_size_m, options.lid_waterline_refinement);
     const std::vector<FlatPanel> lid = interior_waterplane_mesh(vessel, options.panel_size_m);
     lid_count = lid.size();
+    require_solvable_mesh(static_cast<double>(graded.panels.size() + lid.size()), options, where);
     lid_hull_count = graded.panels.size();
     lidded = discretise(graded.panels, lid);
   }

@@ -65,6 +65,14 @@ enum class IrregularFrequencies {
   ignore,          ///< no lid, no refusal (diagnostics: shows the spikes the lid removes)
 };
 
+/// The largest mesh the dense solver takes: panels per half hull (hull and lid together). The
+/// solver holds about 200 N^2 bytes (influence matrices, and one complex system per thread), so
+/// 6000 panels need about 7 GiB; finer meshes are refused before any matrix is allocated
+/// (docs/formats/limits.md).
+inline constexpr std::size_t max_panels_per_half = 6000;
+/// Bytes the dense solver needs for a mesh of `panels` per half hull on `threads` threads.
+[[nodiscard]] double panel_solver_bytes(std::size_t panels, int threads);
+
 struct PanelMethodOptions {
   std::vector<double> omega_rad_s;  ///< [rad/s], strictly ascending, > 0 (below the irregular limit without a lid)
   std::vector<double> heading_rad;  ///< wave propagation directions [rad], ascending

@@ -10,6 +10,7 @@
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 
 namespace workability::response {
 namespace {
@@ -122,11 +123,7 @@ RaoSet parse_rao_csv(const std::string& text, const std::string& path) {
 }
 
 RaoSet read_rao_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the RAO file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_rao_csv(ss.str(), path);
+  return parse_rao_csv(read_text_file(path, "an RAO CSV file"), path);
 }
 
 }  // namespace workability::response

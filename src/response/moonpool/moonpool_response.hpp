@@ -33,6 +33,10 @@
 
 namespace workability::response::moonpool {
 
+/// The most wave periods one moonpool response takes: each is a time-domain simulation per
+/// heading and amplitude (docs/formats/limits.md).
+inline constexpr std::size_t max_moonpool_periods = 1000;
+
 struct MoonpoolResponseOptions {
   /// Wave amplitude levels [m], ascending, > 0 (MARIN: 1 m and 3 m).
   std::vector<double> amplitudes_m{1.0, 3.0};

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 #include "core/toml_file.hpp"
 
 namespace workability::operability {
@@ -134,11 +135,7 @@ CriteriaSet parse_criteria(const std::string& text, const std::string& path) {
 }
 
 CriteriaSet read_criteria(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the criteria file (missing or unreadable)");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_criteria(text.str(), path);
+  return parse_criteria(read_text_file(path, "a criteria file"), path);
 }
 
 }  // namespace workability::operability
