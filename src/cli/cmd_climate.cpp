@@ -33,6 +33,10 @@ void run_climate(const ClimateOptions& o, const workability::Progress& progress)
         .cell(t.workable_periods_per_year).cell(t.mean_downtime_period_h).cell(t.std_downtime_period_h)
         .cell(c.states.at(t.threshold_state - 1).hs_upper_m);
     table.end_row();
+    if (!t.mean_workable_period_h)
+      out.note(fmt::format("climate_characteristics.csv: threshold {} is {} workable: the chain never crosses it, so "
+                           "its period columns are empty", t.threshold_state,
+                           t.workable_fraction > 0.5 ? "always" : "never"));
     const auto d = climate::workable_period_distribution(chain, t.threshold_state);
     for (std::size_t m = 1; m <= d.pmf.size(); ++m) {
       periods.cell(t.threshold_state).cell(static_cast<double>(m) * d.time_step_h).cell(d.pmf[m - 1]);

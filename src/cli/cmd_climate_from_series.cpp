@@ -98,6 +98,8 @@ void run(const FromSeriesOptions& o, const workability::Progress& progress) {
   using csv::Order;
   if (!o.thresholds.empty())
     options.thresholds_m = csv::parse_number_list(o.thresholds, "--thresholds", Order::strictly_ascending, "wave heights in m");
+  for (double h : options.thresholds_m)
+    if (!(h > 0.0)) throw InputError("--thresholds", "", fmt::format("expected wave heights > 0 m, got {:g}", h));
   if (o.scatter_period.empty()) options.scatter_period = read.columns.tz.empty() ? PeriodKind::tp : PeriodKind::tz;
   else if (o.scatter_period == "tz" || o.scatter_period == "tp")
     options.scatter_period = o.scatter_period == "tz" ? PeriodKind::tz : PeriodKind::tp;
@@ -147,8 +149,8 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--classes", o->classes, "Hs class lower limits [m], first 0, e.g. 0,1,2,3,4,5,6")->required();
       sub.add_option("--chain", o->chain, "full (counted transition matrix, default) or rothkopf (tri-diagonal)");
       sub.add_flag("--monthly", o->monthly, "Also one chain per calendar month (for jobs --start-month)");
-      sub.add_option("--min-row-transitions", o->min_row_transitions, "Monthly rows counted from fewer transitions take the all-months row (default 30)");
-      sub.add_option("--min-row-exits", o->min_row_exits, "... or from fewer exits from the state (default 5)");
+      sub.add_option("--min-row-transitions", o->min_row_transitions, "Monthly rows counted from fewer transitions take the all-months row (default 30)")->check(workability::cli::number_at_least(0.0));
+      sub.add_option("--min-row-exits", o->min_row_exits, "... or from fewer exits from the state (default 5)")->check(workability::cli::number_at_least(0.0));
       sub.add_option("--thresholds", o->thresholds, "Hs thresholds [m] for persistence tables (default: the class limits)");
       sub.add_option("--scatter-period", o->scatter_period, "tz or tp: the scatter diagram's period");
       sub.add_option("--scatter-hs-classes", o->scatter_hs_classes, "Scatter Hs class edges [m] (default 0, 0.5, 1, ...)");

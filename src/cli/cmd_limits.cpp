@@ -39,6 +39,9 @@ void run(const LimitsOptions& o, const workability::Progress& progress) {
   operability::LimitOptions lo;
   lo.shape = waves::parse_spectrum_shape(o.spectrum, "--spectrum", "");
   lo.gamma = o.gamma;
+  if (lo.shape != waves::SpectrumShape::jonswap && o.gamma != 3.3)
+    throw InputError("--gamma", "", "applies to --spectrum jonswap only");
+  throw_if_invalid(operability::validate(lo), "--spectrum/--gamma", "");
   progress.say("limits: vessel responses ...");
   const auto responses = study::vessel_responses(vs, headings, false);
   operability::resolve_points(set, responses.points);

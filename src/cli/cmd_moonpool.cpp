@@ -47,7 +47,7 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
 
   const hydro::VesselModel vessel = hydro::read_vessel(o.vessel);
   const std::string manifest_path = vessel.folder + "/vessel.toml";
-  const auto moonpool = mp::read_moonpool(*vessel.manifest, vessel.draught_m);
+  const auto moonpool = mp::read_moonpool(vessel);
   if (!moonpool)
     throw InputError(manifest_path, "field moonpool", "missing table [moonpool] (docs/formats/moonpool.md)");
 

@@ -48,7 +48,7 @@ void run_roll_damping(const RollDampingOptions& o, const workability::Progress& 
   const double phi_a = o.roll_amplitude_deg * std::numbers::pi / 180.0;
 
   const hydro::VesselModel vessel = hydro::read_vessel(o.vessel);
-  roll::RollDevices devices = roll::read_roll_devices(o.vessel);
+  roll::RollDevices devices = roll::read_roll_devices(vessel);
   roll::DampingMethod method = devices.settings.method;
   if (!o.method.empty()) method = roll::parse_damping_method(o.method, "--method", "");
   if (method == roll::DampingMethod::none)

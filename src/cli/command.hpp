@@ -2,6 +2,7 @@
 // This folder is the only place that reads options; it wires the stages together.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,6 +29,30 @@ struct CommandEntry {
   std::string description;
   CommandSetup setup;
 };
+
+/// A number option's bounds, checked with its own message ("expected a number >= 0, got -5"):
+/// CLI11's own range checks print the largest double in full.
+inline CLI::Validator number_at_least(double lowest) {
+  return CLI::Validator(
+      [lowest](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < lowest)
+          return "expected a finite number >= " + CLI::detail::to_string(lowest) + ", got " + text;
+        return std::string();
+      },
+      ">= " + CLI::detail::to_string(lowest));
+}
+
+/// Every FLOAT option of every command refuses nan and inf (main adds it to all of them).
+inline CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (CLI::detail::lexical_cast(text, v) && !std::isfinite(v)) return "expected a finite number, got " + text;
+        return std::string();
+      },
+      "");
+}
 
 /// The largest --threads: more than any machine this runs on, few enough to refuse a typo.
 inline constexpr int max_threads = 1024;

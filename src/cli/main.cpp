@@ -8,6 +8,7 @@
 
 #include "cli/command.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace workability::cli {
 
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(command.name, command.description);
     sub->add_flag("-q,--quiet", globals->quiet, "No progress messages on stderr");
     runners[sub] = command.setup(*sub, *globals);
+    for (CLI::Option* option : sub->get_options())
+      if (option->get_type_name() == "FLOAT") option->check(cli::finite_number());
   }
 
   try {
@@ -57,12 +60,16 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  watch_for_interrupts();
   try {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) run();
   } catch (const InputError& e) {
     std::fprintf(stderr, "workability: error: %s\n", e.what());
     return 2;
+  } catch (const Interrupted&) {
+    std::fprintf(stderr, "workability: interrupted; no output was written\n");
+    return 130;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "workability: internal error: %s\n", e.what());
     return 3;

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <string>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -35,10 +36,12 @@ struct ThresholdCharacteristics {
   double workable_fraction = 0.0;         ///< sum of pi over states 1..k
   double workable_periods_per_step = 0.0; ///< N: flux from workable to non-workable per step
   double workable_periods_per_year = 0.0; ///< N * 8766 h / dt
-  double mean_workable_period_h = 0.0;    ///< D_work = workable_fraction / N * dt
-  double std_workable_period_h = 0.0;     ///< of the sojourn in states 1..k (phase-type law)
-  double mean_downtime_period_h = 0.0;    ///< D_down = (1 - workable_fraction) / N * dt
-  double std_downtime_period_h = 0.0;
+  // The period statistics exist only when the chain crosses the threshold (N > 0); a threshold
+  // that is never (or always) workable has no periods that end, so they are empty then, never 0.
+  std::optional<double> mean_workable_period_h;  ///< D_work = workable_fraction / N * dt
+  std::optional<double> std_workable_period_h;   ///< of the sojourn in states 1..k (phase-type law)
+  std::optional<double> mean_downtime_period_h;  ///< D_down = (1 - workable_fraction) / N * dt
+  std::optional<double> std_downtime_period_h;
 };
 
 /// Characteristics for thresholds k = 1..n-1 of a stationary chain (k = n has no downtime).

@@ -95,7 +95,7 @@ Table parse(std::string_view text, const std::string& path) {
   text = without_byte_order_mark(text);
   Table table;
   table.path = path;
-  std::size_t line_number = 0;
+  std::size_t line_number = 0, cell_count = 0;
   std::size_t pos = 0;
   while (pos <= text.size()) {
     const auto end = text.find('\n', pos);
@@ -116,6 +116,10 @@ Table parse(std::string_view text, const std::string& path) {
     if (cells.size() != table.header.size())
       throw InputError(path, fmt::format("line {}", line_number),
                        fmt::format("expected {} cells as in the header, got {}", table.header.size(), cells.size()));
+    cell_count += cells.size();
+    if (cell_count > max_csv_cells)
+      throw InputError(path, fmt::format("line {}", line_number),
+                       fmt::format("more than {} cells: too large a table to read", max_csv_cells));
     table.rows.push_back(Row{line_number, std::move(cells)});
   }
   if (table.header.empty()) throw InputError(path, "", "no header line: the file is empty or all comments");

@@ -13,6 +13,10 @@
 
 namespace workability::csv {
 
+/// The most data cells a CSV table may have (about 640 MB as text cells): a century of hourly
+/// records with ten columns is under 9 million (docs/formats/limits.md).
+inline constexpr std::size_t max_csv_cells = 20'000'000;
+
 struct Row {
   std::size_t line = 0;            ///< 1-based line number in the file
   std::vector<std::string> cells;  ///< trimmed cells, same count as the header
@@ -68,6 +72,8 @@ class Writer {
   explicit Writer(std::vector<std::string> header);
   Writer& cell(double value);
   Writer& cell(long long value);
+  /// An empty cell when there is no value (a statistic that does not exist), else the value.
+  Writer& cell(const std::optional<double>& value) { return value ? cell(*value) : cell(std::string_view()); }
   Writer& cell(int value) { return cell(static_cast<long long>(value)); }
   Writer& cell(std::size_t value) { return cell(static_cast<long long>(value)); }
   Writer& cell(std::string_view text);

@@ -1,5 +1,7 @@
 #include "core/parallel.hpp"
 
+#include "core/interrupt.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <exception>
@@ -19,7 +21,10 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
   if (n == 0) return;
   const int t = thread_count(threads, n);
   if (t == 1) {
-    for (std::size_t i = 0; i < n; ++i) body(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      throw_if_interrupted();
+      body(i);
+    }
     return;
   }
   std::atomic<std::size_t> next{0};
@@ -32,6 +37,7 @@ void parallel_for(std::size_t n, int threads, const std::function<void(std::size
       const std::size_t i = next.fetch_add(1);
       if (i >= n) return;
       try {
+        throw_if_interrupted();
         body(i);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(guard);

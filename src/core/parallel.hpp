@@ -2,7 +2,8 @@
 // parallel_for(n, threads, body) calls body(i) for i = 0..n-1 on up to `threads` threads
 // (0: all cores). Tasks are handed out one index at a time, so results written by index do not
 // depend on the thread count. The first exception thrown by a task is rethrown on the calling
-// thread once all threads have stopped; the remaining tasks are not started.
+// thread once all threads have stopped; the remaining tasks are not started. Before each task it
+// checks for an interruption (core/interrupt.hpp), so a long parallel loop stops within a task.
 #pragma once
 
 #include <cstddef>

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "climate/sea_state_paths.hpp"
+#include "core/interrupt.hpp"
 #include "core/parallel.hpp"
 #include "core/random_streams.hpp"
 #include "jobs/duration_counts.hpp"
@@ -171,6 +172,7 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
   for (int s = 0; s < S; ++s) mass(0, s) = start_probability(s);  // r = 0, work off
   double interruptions = 0.0, waiting_steps = 0.0, penalty_steps = 0.0;
   for (std::size_t t = 0; t < options.max_steps; ++t) {
+    if (t % 64 == 0) throw_if_interrupted();
     // 1. The step's work, given the sea state of this step.
     after.setZero();
     std::fill(after_used.begin(), after_used.end(), false);

@@ -29,30 +29,30 @@ std::vector<std::string> validate(const JobModel& job, double time_step_h, std::
   std::vector<std::string> errors;
   if (!(time_step_h > 0.0)) errors.push_back(fmt::format("time step = {} h violates: > 0", time_step_h));
   if (!(job.work_h > 0.0) || !std::isfinite(job.work_h))
-    errors.push_back(fmt::format("work_h = {} violates: > 0", job.work_h));
+    errors.push_back(fmt::format("the work, {} h, must be > 0", job.work_h));
   if (job.penalty_h < 0.0 || !std::isfinite(job.penalty_h))
-    errors.push_back(fmt::format("penalty_h = {} violates: >= 0", job.penalty_h));
+    errors.push_back(fmt::format("the penalty, {} h, must be >= 0", job.penalty_h));
   else if (time_step_h > 0.0 && !whole_steps(job.penalty_h, time_step_h))
-    errors.push_back(fmt::format("penalty_h = {} violates: a whole number of {} h climate steps",
+    errors.push_back(fmt::format("the penalty, {} h, must be a whole number of {} h climate steps",
                                  job.penalty_h, time_step_h));
   if (time_step_h > 0.0 && std::isfinite(job.work_h) && job.work_h > 0.0) {
     const double steps = std::ceil(job.work_h / time_step_h - 1e-9);
     if (job.work_h < 1e-3 * time_step_h)
-      errors.push_back(fmt::format("work_h = {:g} violates: at least a thousandth of the {:g} h climate step", job.work_h,
+      errors.push_back(fmt::format("the work, {:g} h, is less than a thousandth of the {:g} h climate step", job.work_h,
                                    time_step_h));
     else if (steps > max_work_steps)
-      errors.push_back(fmt::format("work_h = {:g} violates: at most {:g} climate steps of {:g} h ({:g} h)", job.work_h,
+      errors.push_back(fmt::format("the work, {:g} h, is more than {:g} climate steps of {:g} h ({:g} h)", job.work_h,
                                    max_work_steps, time_step_h, max_work_steps * time_step_h));
     else if (std::isfinite(job.penalty_h) && job.penalty_h >= 0.0) {
       const double delay = std::round(job.penalty_h / time_step_h);
       const double cells = steps * (job.penalty == Penalty::restart_delay ? delay + 1.0 : 1.0) * 2.0 *
                            static_cast<double>(std::max<std::size_t>(state_count, 1));
       if (delay > max_penalty_steps)
-        errors.push_back(fmt::format("penalty_h = {:g} violates: at most {:g} climate steps of {:g} h", job.penalty_h,
+        errors.push_back(fmt::format("the penalty, {:g} h, is more than {:g} climate steps of {:g} h", job.penalty_h,
                                      max_penalty_steps, time_step_h));
       else if (cells > max_job_cells)
-        errors.push_back(fmt::format("work_h = {:g} with penalty_h = {:g} violates: at most {:g} cells of the exact engine "
-                                     "(work steps x delay levels x 2 x states), here {:g}", job.work_h, job.penalty_h,
+        errors.push_back(fmt::format("the work, {:g} h, with a penalty of {:g} h needs more than the {:g} cells the exact engine "
+                                     "takes (work steps x delay levels x 2 x states): {:g}", job.work_h, job.penalty_h,
                                      max_job_cells, cells));
     }
   }

@@ -47,7 +47,11 @@ StudySpec read_study(const std::string& path) {
   if (auto sp = t.optional_table("spectrum")) {
     sp->check_keys({"shape", "gamma", "spreading", "spreading_exponent"});
     if (auto shape = sp->optional_string("shape")) s.limits.shape = waves::parse_spectrum_shape(*shape, path, "field spectrum.shape");
-    if (auto g = sp->optional_number("gamma")) s.limits.gamma = *g;
+    if (auto g = sp->optional_number("gamma")) {
+      if (s.limits.shape != waves::SpectrumShape::jonswap)
+        throw InputError(path, "field " + sp->field("gamma"), "applies to shape = \"jonswap\" only");
+      s.limits.gamma = *g;
+    }
     if (auto k = sp->optional_string("spreading")) s.limits.spreading.kind = waves::parse_spreading_kind(*k, path, "field spectrum.spreading");
     if (auto e = sp->optional_number("spreading_exponent")) s.limits.spreading.exponent = *e;
   }

@@ -95,7 +95,7 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
   const bool roll_devices =
       manifest.contains("roll_damping") || manifest.contains("bilge_keels") || manifest.contains("anti_roll_tank");
   if (roll_devices) {
-    const auto devices = response::roll::read_roll_devices(manifest);
+    const auto devices = response::roll::read_roll_devices(vessel);
     auto model = std::make_shared<const response::roll::VesselRollModel>(response::roll::make_vessel_roll_model(vessel, devices, *db));
     for (const auto& n : model->notes) out.notes.push_back(spec.name + ": " + n);
     // Linear RAOs for the linear parts of a report: roll damping linearised for regular roll
@@ -131,7 +131,7 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
     out.notes.push_back(spec.name + ": no roll damping devices: roll has potential damping only");
   }
 
-  if (auto mp = response::moonpool::read_moonpool(manifest, vessel.draught_m)) {
+  if (auto mp = response::moonpool::read_moonpool(vessel)) {
     response::moonpool::MoonpoolResponseOptions mo;
     mo.heading_rad = heading_rad;
     auto response = std::make_shared<const response::moonpool::MoonpoolResponse>(

@@ -28,6 +28,12 @@ std::vector<std::string> validate(const LimitOptions& o) {
   if (o.grid_points < 20) e.push_back(fmt::format("grid_points = {} violates: >= 20", o.grid_points));
   if (!(o.hs_tolerance_m > 0.0)) e.push_back(fmt::format("hs_tolerance_m = {} violates: > 0", o.hs_tolerance_m));
   for (const auto& m : waves::validate(o.spreading)) e.push_back(m);
+  // The spectrum's own rule for its shape parameters (gamma), checked once here rather than
+  // at the first sea state.
+  waves::SpectrumParameters shape;
+  shape.shape = o.shape;
+  shape.gamma = o.gamma;
+  for (const auto& m : waves::validate(shape)) e.push_back(m);
   return e;
 }
 

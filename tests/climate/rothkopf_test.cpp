@@ -48,10 +48,10 @@ TEST(Rothkopf, TwoStateChainAgainstClosedForms) {
   EXPECT_NEAR(c.workable_fraction, pi1, 1e-14);
   EXPECT_NEAR(c.workable_periods_per_step, pi1 * a, 1e-14);
   EXPECT_NEAR(c.workable_periods_per_year, pi1 * a * 8766.0 / dt, 1e-9);
-  EXPECT_NEAR(c.mean_workable_period_h, dt / a, 1e-12);
-  EXPECT_NEAR(c.std_workable_period_h, dt * std::sqrt(1 - a) / a, 1e-12);
-  EXPECT_NEAR(c.mean_downtime_period_h, dt / b, 1e-12);
-  EXPECT_NEAR(c.std_downtime_period_h, dt * std::sqrt(1 - b) / b, 1e-12);
+  EXPECT_NEAR(*c.mean_workable_period_h, dt / a, 1e-12);
+  EXPECT_NEAR(*c.std_workable_period_h, dt * std::sqrt(1 - a) / a, 1e-12);
+  EXPECT_NEAR(*c.mean_downtime_period_h, dt / b, 1e-12);
+  EXPECT_NEAR(*c.std_downtime_period_h, dt * std::sqrt(1 - b) / b, 1e-12);
   // Rothkopf from f and N gives the chain back.
   const auto back = rothkopf_chain((Eigen::VectorXd(2) << pi1, 1 - pi1).finished(),
                                    (Eigen::VectorXd(1) << pi1 * a).finished(), dt, "two-state");
@@ -70,8 +70,8 @@ TEST(Rothkopf, CharacteristicsAgreeWithTheDistributionOfPeriods) {
       m1 += double(m) * d.pmf[m - 1];
       m2 += double(m * m) * d.pmf[m - 1];
     }
-    EXPECT_NEAR(m1 * chain.time_step_h, c.mean_workable_period_h, 1e-6 * c.mean_workable_period_h);
-    EXPECT_NEAR(std::sqrt(m2 - m1 * m1) * chain.time_step_h, c.std_workable_period_h, 1e-5 * c.std_workable_period_h);
+    EXPECT_NEAR(m1 * chain.time_step_h, *c.mean_workable_period_h, 1e-6 * *c.mean_workable_period_h);
+    EXPECT_NEAR(std::sqrt(m2 - m1 * m1) * chain.time_step_h, *c.std_workable_period_h, 1e-5 * *c.std_workable_period_h);
   }
 }
 
@@ -193,7 +193,26 @@ TEST(ClimateReader, PersistenceBuildsRothkopfsChain) {
   const Climate c = read_climate(dir.string());
   EXPECT_NEAR(c.require_chain().transition(0, 1), 0.06 / 0.6, 1e-14);
   EXPECT_NEAR(c.require_chain().transition(1, 0), 0.06 / 0.4, 1e-14);
-  EXPECT_NEAR(threshold_characteristics(c.require_chain()).at(0).mean_workable_period_h, 30.0, 1e-10);
+  EXPECT_NEAR(threshold_characteristics(c.require_chain()).at(0).mean_workable_period_h.value(), 30.0, 1e-10);
+}
+
+TEST(ThresholdCharacteristics, NeverWorkableThresholdHasNoPeriodsRatherThanZero) {
+  // State 1 is transient (left for good after the first step): threshold 1 is never workable in
+  // the long run, so its workable and downtime periods do not exist; threshold 2 is crossed.
+  MarkovChain chain;
+  chain.time_step_h = 3.0;
+  chain.transition = Eigen::MatrixXd(3, 3);
+  chain.transition << 0.5, 0.5, 0.0,
+                      0.0, 0.8, 0.2,
+                      0.0, 0.4, 0.6;
+  const auto t = threshold_characteristics(chain);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].workable_fraction, 0.0);
+  EXPECT_FALSE(t[0].mean_workable_period_h.has_value());
+  EXPECT_FALSE(t[0].mean_downtime_period_h.has_value());
+  // Threshold 2: pi = (0, 2/3, 1/3), N = 2/3 * 0.2 per step; D_down = (1/3) / N * 3 h = 7.5 h.
+  EXPECT_NEAR(t[1].mean_downtime_period_h.value(), 7.5, 1e-12);
+  EXPECT_NEAR(t[1].mean_workable_period_h.value(), 15.0, 1e-12);
 }
 
 TEST(ClimateReader, NorthSeaStatePeriodsMatchTheNora3Hindcast) {

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/csv.hpp"
+#include "core/text_file.hpp"
 #include "core/error.hpp"
 #include "core/output_folder.hpp"
 #include "core/toml_file.hpp"
@@ -69,6 +72,91 @@ TEST(OutputFolder, WritesAllFilesOnCommitAndNothingBefore) {
   EXPECT_TRUE(std::filesystem::exists(dir / "a.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "notes.txt"));
   EXPECT_FALSE(std::filesystem::exists(dir / "a.csv.tmp"));
+  EXPECT_TRUE(std::filesystem::exists(dir / output_marker_file));
+}
+
+namespace {
+/// Every entry of a folder, hidden ones too, by name.
+std::vector<std::string> entries(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+}  // namespace
+
+TEST(OutputFolder, ReplacesAnEarlierOutputWholeAndLeavesNothingBeside) {
+  const auto parent = test::temporary_folder("output_folder_replace");
+  const auto dir = parent / "out";
+  OutputFolder first(dir.string());
+  first.add("old.csv", "x\n1\n");
+  first.add("sub/a.csv", "x\n1\n");
+  first.commit();
+  OutputFolder second(dir.string());
+  second.add("new.csv", "y\n2\n");
+  second.commit();
+  // The earlier run's files are gone (no stale mix), and no staging folder is left.
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{output_marker_file, "new.csv"}));
+  EXPECT_EQ(entries(parent), std::vector<std::string>{"out"});
+}
+
+TEST(OutputFolder, RefusesAFolderOfOtherFilesAndLeavesItAsItWas) {
+  const auto parent = test::temporary_folder("output_folder_foreign");
+  const auto dir = parent / "out";
+  test::write_file(dir / "thesis.tex", "mine");
+  std::filesystem::create_directories(dir / "raos.csv");  // a folder named like an output file
+  OutputFolder out(dir.string());
+  out.add("raos.csv", "x\n1\n");
+  EXPECT_NE(test::input_error_message([&] { out.commit(); })
+                .find("exists and holds files that are not an earlier Workability output"),
+            std::string::npos);
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"raos.csv", "thesis.tex"}));
+  EXPECT_EQ(entries(parent), std::vector<std::string>{"out"});
+  // A file where the folder should be is refused too; an empty folder is taken.
+  test::write_file(parent / "file", "x");
+  OutputFolder onto_file((parent / "file").string());
+  EXPECT_NE(test::input_error_message([&] { onto_file.commit(); }).find("exists and is not a folder"), std::string::npos);
+  std::filesystem::create_directories(parent / "empty");
+  OutputFolder onto_empty((parent / "empty").string());
+  onto_empty.add("a.csv", "x\n1\n");
+  onto_empty.commit();
+  EXPECT_TRUE(std::filesystem::exists(parent / "empty" / "a.csv"));
+}
+
+TEST(OutputFolder, AWriteThatFailsLeavesNoFolderAndNoStaging) {
+  const auto parent = test::temporary_folder("output_folder_failure");
+  OutputFolder out((parent / "out").string());
+  out.add("a.csv", "x\n1\n");
+  out.add("a.csv/b.csv", "x\n1\n");  // a.csv cannot be both a file and a folder
+  EXPECT_THROW(out.commit(), InputError);
+  EXPECT_TRUE(entries(parent).empty());
+  EXPECT_THROW(out.add("../escape.csv", ""), std::logic_error);
+}
+
+TEST(TextFile, FoldersMissingFilesAndByteOrderMarks) {
+  const auto dir = test::temporary_folder("text_file");
+  EXPECT_EQ(test::input_error_message([&] { (void)read_text_file(dir.string(), "a CSV file"); }),
+            dir.string() + ": is a folder, expected a CSV file");
+  EXPECT_EQ(test::input_error_message([&] { (void)read_text_file((dir / "none.csv").string(), "a CSV file"); }),
+            (dir / "none.csv").string() + ": no such file (expected a CSV file here)");
+  // A spreadsheet's UTF-8 byte-order mark is dropped: the header reads as written.
+  test::write_file(dir / "bom.csv", "\xEF\xBB\xBFhs_m,tz_s\n1.5,6\n");
+  const csv::Table t = csv::read_file((dir / "bom.csv").string());
+  EXPECT_EQ(t.header, (std::vector<std::string>{"hs_m", "tz_s"}));
+  EXPECT_EQ(t.rows.at(0).cells.at(0), "1.5");
+}
+
+TEST(Csv, NumberGridsAreBoundedBeforeTheyAreBuilt) {
+  EXPECT_EQ(csv::parse_number_grid("3:0.5:4", "--periods", 10, "periods"), (std::vector<double>{3.0, 3.5, 4.0}));
+  EXPECT_EQ(csv::parse_number_grid("8,4,6", "--periods", 10, "periods"), (std::vector<double>{4.0, 6.0, 8.0}));
+  EXPECT_EQ(test::input_error_message([] { (void)csv::parse_number_grid("3:1e-9:16", "--periods", 1000, "periods"); }),
+            "--periods: '3:1e-9:16' gives 1.3e+10 values, more than the 1000 allowed");
+  EXPECT_NE(test::input_error_message([] { (void)csv::parse_number_grid("4,4", "--periods", 10, "periods"); })
+                .find("must be distinct"),
+            std::string::npos);
+  EXPECT_NE(test::input_error_message([] { (void)csv::parse_number_grid("0:1:3", "--periods", 10, "periods"); })
+                .find("0 < FROM <= TO"),
+            std::string::npos);
 }
 
 TEST(TomlFile, UnknownKeysAreErrorsListingTheAcceptedOnes) {

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/monotone_interpolation.hpp"
+#include "core/interrupt.hpp"
 #include "core/parallel.hpp"
 
 using namespace workability;
@@ -78,4 +79,20 @@ TEST(MonotoneCubic, ReproducesCubicsWhereTheyAreMonotoneAndNeverOvershoots) {
   // The derivative is that of the curve (central difference).
   for (double t = 0.05; t < 4.95; t += 0.1) EXPECT_NEAR(f.derivative(t), (f(t + 1e-6) - f(t - 1e-6)) / 2e-6, 1e-5) << t;
   EXPECT_THROW((void)f(5.1), std::out_of_range);
+}
+
+TEST(ParallelFor, AnInterruptStopsTheLoopBeforeTheRemainingTasks) {
+  // A signal sets the flag (core/interrupt.hpp); parallel_for checks it before every task, so
+  // the loop ends with Interrupted within a task of the request, on one thread or several.
+  for (const int threads : {1, 2}) {
+    std::atomic<std::size_t> done{0};
+    EXPECT_THROW(parallel_for(1000, threads,
+                              [&](std::size_t i) {
+                                if (i == 10) request_interrupt();
+                                ++done;
+                              }),
+                 Interrupted);
+    clear_interrupt();
+    EXPECT_LT(done.load(), 10u + 2u * static_cast<std::size_t>(threads)) << threads;
+  }
 }

@@ -113,7 +113,7 @@ TEST(JobModel, ValidateNamesFieldValueAndRule) {
   job.penalty_h = 5.0;
   const auto errors = validate(job, 2.0, 3);
   ASSERT_EQ(errors.size(), 2u);
-  EXPECT_EQ(errors[0], "penalty_h = 5 violates: a whole number of 2 h climate steps");
+  EXPECT_EQ(errors[0], "the penalty, 5 h, must be a whole number of 2 h climate steps");
   EXPECT_NE(errors[1].find("state 2 may resume but not continue"), std::string::npos);
   EXPECT_TRUE(validate(job_with_limits(3, 2, 1, 240.0), 2.0, 3).empty());
   JobModel bad;

@@ -25,6 +25,8 @@ Eigen::MatrixXd read_transition_matrix(const std::string& path) {
   const auto table = csv::read_file(path);
   const std::size_t n = table.header.size() - 1;
   if (table.header.size() < 3) throw InputError(path, "header", "expected 'state,1,2,...,n' with n >= 2 columns");
+  if (n > max_sea_states)
+    throw InputError(path, "header", fmt::format("{} states, more than the {} a climate may have", n, max_sea_states));
   if (table.rows.size() != n)
     throw InputError(path, "", fmt::format("expected {} rows (one per state, as the header has {} to-states), got {}",
                                            n, n, table.rows.size()));
@@ -117,6 +119,8 @@ std::vector<SeaStateClass> read_states(const std::string& path, std::optional<Ei
     states.push_back(s);
   }
   if (states.size() < 2) throw InputError(path, "", "a climate needs at least two sea states");
+  if (states.size() > max_sea_states)
+    throw InputError(path, "", fmt::format("{} states, more than the {} a climate may have", states.size(), max_sea_states));
   if (c_f) frequency = f;
   return states;
 }

@@ -10,6 +10,10 @@
 
 namespace workability::climate {
 
+/// The most sea states a climate may have: its dense transition matrix is then 8 MB, and the
+/// job engine's cells grow with it (docs/formats/limits.md).
+inline constexpr std::size_t max_sea_states = 1000;
+
 [[nodiscard]] Climate read_climate(const std::string& folder);
 
 /// A transition matrix CSV: header "state,1,2,...,n", one row per from-state, 1..n in order.

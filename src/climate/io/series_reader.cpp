@@ -1,5 +1,6 @@
 #include "climate/io/series_reader.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -99,6 +100,12 @@ TimeSeries build_grid(const std::string& path, Records& r, const SeriesReadOptio
   s.start_s = r.time_s.front();
   s.step_s = step;
   const std::int64_t span = r.time_s.back() - r.time_s.front();
+  if (static_cast<double>(span) / static_cast<double>(step) + 1.0 > static_cast<double>(max_series_slots))
+    throw InputError(path, "time",
+                     fmt::format("{} to {} at {:g} h steps is {:.4g} time steps, more than the {} a series may have",
+                                 format_utc(r.time_s.front()), format_utc(r.time_s.back()),
+                                 static_cast<double>(step) / 3600.0, static_cast<double>(span / step) + 1.0,
+                                 max_series_slots));
   const auto slots = static_cast<std::size_t>(span / step) + 1;
   s.absent_records = slots - r.time_s.size();
   std::array<Column*, 5> out{&s.hs_m, &s.tz_s, &s.tp_s, &s.direction_deg, &s.wind_speed_m_s};
@@ -115,6 +122,11 @@ TimeSeries build_grid(const std::string& path, Records& r, const SeriesReadOptio
     for (std::size_t v = 0; v < 5; ++v)
       if (r.read[v]) (*out[v])[slot] = r.values[v][i];
   }
+  const auto with_hs = std::count_if(s.hs_m.begin(), s.hs_m.end(), [](const auto& v) { return v.has_value(); });
+  if (with_hs < 2)
+    throw InputError(path, "column " + options.columns.hs,
+                     fmt::format("{} of {} records have an Hs value: nothing to count (is every value a missing-value "
+                                 "code?)", with_hs, r.time_s.size()));
   return s;
 }
 

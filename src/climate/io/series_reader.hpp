@@ -36,6 +36,11 @@ struct SeriesColumns {
 /// MWD (wave direction), WSPD (wind speed).
 [[nodiscard]] SeriesColumns ndbc_columns();
 
+/// The most time steps a series may span (first to last record): 10 million, about 1100 years
+/// of hourly data or 190 years of 10-minute data; each variable read costs 16 bytes a step
+/// (docs/formats/limits.md).
+inline constexpr std::size_t max_series_slots = 10'000'000;
+
 struct SeriesReadOptions {
   SeriesColumns columns;
   /// The time step [s]. Default: the most common spacing between consecutive records.

@@ -1,6 +1,7 @@
 #include "hydro/io/wamit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -93,8 +94,17 @@ std::size_t find_close(const std::vector<double>& axis, double value) {
   return std::string::npos;
 }
 
-void add_unique(std::vector<double>& axis, double value) {
-  if (find_close(axis, value) == std::string::npos) axis.push_back(value);
+// Axes are bounded so that a hostile file cannot make the (quadratic) look-ups or the grid
+// unbounded (docs/formats/limits.md).
+constexpr std::size_t max_wamit_periods = 5000;
+constexpr std::size_t max_wamit_headings = 3600;
+
+void add_unique(std::vector<double>& axis, double value, std::size_t most, const std::string& path, const Line& line,
+                const char* what) {
+  if (find_close(axis, value) != std::string::npos) return;
+  if (axis.size() == most)
+    throw InputError(path, line_where(line), fmt::format("more than {} distinct {}: too large a database", most, what));
+  axis.push_back(value);
 }
 
 std::string trim_copy(const std::string& s) { return std::string(csv::trim(s)); }
@@ -276,8 +286,8 @@ WamitComplexTable read_wamit_complex_table(const std::string& path, bool input_i
     const std::complex<double> x(number_at(path, line, 5, "Re"), number_at(path, line, 6, "Im"));
     if (mod < 0.0) throw InputError(path, line_where(line), fmt::format("Mod: expected >= 0, got {}", mod));
     entries.push_back({omega, beta_deg * std::numbers::pi / 180.0, mode, x, mod, pha, &line});
-    add_unique(t.omega_rad_s, omega);
-    add_unique(t.heading_rad, beta_deg * std::numbers::pi / 180.0);
+    add_unique(t.omega_rad_s, omega, max_wamit_periods, path, line, "periods");
+    add_unique(t.heading_rad, beta_deg * std::numbers::pi / 180.0, max_wamit_headings, path, line, "headings");
   }
   // The file's polar and Cartesian forms must agree: this pins Pha = arg(Re + i Im) in degrees.
   // WAMIT rounds the phase of negligible entries (|X| ~ 1e-12 of the peak), so only entries
@@ -295,6 +305,11 @@ WamitComplexTable read_wamit_complex_table(const std::string& path, bool input_i
   std::sort(t.omega_rad_s.begin(), t.omega_rad_s.end());
   std::sort(t.heading_rad.begin(), t.heading_rad.end());
   const std::size_t nb = t.heading_rad.size();
+  // A complete grid has a row per (period, heading) at least: fewer rows cannot be one, and
+  // the check comes before the grid is allocated.
+  if (static_cast<double>(t.omega_rad_s.size()) * static_cast<double>(nb) > static_cast<double>(entries.size()))
+    throw InputError(path, "", fmt::format("incomplete grid: {} periods x {} headings, but only {} rows",
+                                           t.omega_rad_s.size(), nb, entries.size()));
   t.values.assign(t.omega_rad_s.size() * nb, ComplexVector6::Zero());
   std::vector<unsigned char> seen(t.values.size() * 6, 0);
   for (const auto& e : entries) {
@@ -305,6 +320,20 @@ WamitComplexTable read_wamit_complex_table(const std::string& path, bool input_i
     seen[k] = 1;
     t.values[iw * nb + ib](e.mode) = e.value;
   }
+  // The grid must be complete: every mode the file gives anywhere at every (PER, BETA), so that
+  // a missing row can never read as a zero force (docs/formats/hydrodynamics.md).
+  std::array<bool, 6> mode_present{};
+  for (const auto& e : entries) mode_present[static_cast<std::size_t>(e.mode)] = true;
+  for (std::size_t iw = 0; iw < t.omega_rad_s.size(); ++iw)
+    for (std::size_t ib = 0; ib < nb; ++ib)
+      for (std::size_t i = 0; i < 6; ++i)
+        if (mode_present[i] && !seen[(iw * nb + ib) * 6 + i])
+          throw InputError(path, "",
+                           fmt::format("incomplete grid: no row for mode {} at {} = {:.6g}, BETA = {:g} deg (the file has "
+                                       "that mode at other periods or headings)",
+                                       i + 1, input_is_period ? "PER" : "omega",
+                                       input_is_period ? two_pi / t.omega_rad_s[iw] : t.omega_rad_s[iw],
+                                       t.heading_rad[ib] * 180.0 / std::numbers::pi));
   return t;
 }
 
@@ -454,7 +483,8 @@ HydroDB read_wamit(const std::string& prefix, const WamitReadOptions& options) {
   std::vector<double> omegas;
   for (const auto& line : lines1) {
     const double per = number_at(path1, line, 0, "PER");
-    if (per > 0.0) add_unique(omegas, omega_from_column(path1, line, per, c.input_is_period));
+    if (per > 0.0)
+      add_unique(omegas, omega_from_column(path1, line, per, c.input_is_period), max_wamit_periods, path1, line, "periods");
   }
   std::sort(omegas.begin(), omegas.end());
   if (omegas.empty()) throw InputError(path1, "", "no row with PER > 0 (only zero/infinite-frequency limits)");
@@ -462,6 +492,9 @@ HydroDB read_wamit(const std::string& prefix, const WamitReadOptions& options) {
   db.omega_rad_s = omegas;
   db.added_mass.assign(nw, Matrix6::Zero());
   db.radiation_damping.assign(nw, Matrix6::Zero());
+  // Which (I, J) pairs each period has: every period must have every pair the file gives.
+  std::vector<std::array<bool, 36>> pairs_seen(nw);
+  std::array<bool, 36> pairs_present{};
   for (const auto& line : lines1) {
     const double per = number_at(path1, line, 0, "PER");
     const int i = mode_at(path1, line, 1, "I");
@@ -477,10 +510,21 @@ HydroDB read_wamit(const std::string& prefix, const WamitReadOptions& options) {
     } else {
       const double omega = omega_from_column(path1, line, per, c.input_is_period);
       const std::size_t iw = find_close(omegas, omega);
+      const auto pair = static_cast<std::size_t>(6 * i + j);
+      if (pairs_seen[iw][pair]) throw InputError(path1, line_where(line), "the same (PER, I, J) appears twice");
+      pairs_seen[iw][pair] = pairs_present[pair] = true;
       db.added_mass[iw](i, j) = a;
       db.radiation_damping[iw](i, j) = number_at(path1, line, 4, "B(I,J)") * scale * omega;
     }
   }
+
+  for (std::size_t iw = 0; iw < nw; ++iw)
+    for (std::size_t pair = 0; pair < 36; ++pair)
+      if (pairs_present[pair] && !pairs_seen[iw][pair])
+        throw InputError(path1, "",
+                         fmt::format("incomplete grid: no row for I = {}, J = {} at omega = {:.6g} rad/s (the file has "
+                                     "that pair at other periods)",
+                                     pair / 6 + 1, pair % 6 + 1, omegas[iw]));
 
   // .3: excitation per unit amplitude
   const std::string path3 = prefix + ".3";

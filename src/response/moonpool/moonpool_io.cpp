@@ -5,8 +5,11 @@
 #include <numbers>
 #include <numeric>
 
+#include <fmt/format.h>
+
 #include "core/csv.hpp"
 #include "core/error.hpp"
+#include "hydro/hull_extent.hpp"
 
 namespace workability::response::moonpool {
 
@@ -52,6 +55,35 @@ Moonpool read_moonpool_table(const TomlTable& t, std::optional<double> default_k
     const std::string& message = problems.front();
     throw InputError(t.file(), "field " + t.field(message.substr(0, message.find(' '))), message);
   }
+  return m;
+}
+
+std::optional<Moonpool> read_moonpool(const hydro::VesselModel& vessel) {
+  if (!vessel.manifest) return std::nullopt;
+  const auto table = vessel.manifest->optional_table("moonpool");
+  if (!table) return std::nullopt;
+  Moonpool m = read_moonpool_table(*table, vessel.draught_m);
+  const std::string& file = table->file();
+  auto field = [&](const char* key) { return "field " + table->field(key); };
+  const bool circular = m.shape == MoonpoolShape::circular;
+  const double half_length = 0.5 * (circular ? m.diameter_m : m.length_m);
+  const double half_breadth = 0.5 * (circular ? m.diameter_m : m.breadth_m);
+  const double x = hydro::station_to_x(m.station, vessel.lpp_m);
+  if (x - half_length < -0.5 * vessel.lpp_m || x + half_length > 0.5 * vessel.lpp_m)
+    throw InputError(file, field("station"),
+                     fmt::format("a moonpool {:g} m long at station {:g} reaches outside the {:g} m between "
+                                 "perpendiculars", 2.0 * half_length, m.station, vessel.lpp_m));
+  if (m.keel_draught_m > vessel.draught_m * (1.0 + 1e-9))
+    throw InputError(file, field("keel_draught_m"),
+                     fmt::format("{:g} m opens below the keel (draught {:g} m)", m.keel_draught_m, vessel.draught_m));
+  // Across: the opening and its offset inside the narrower of the sections at its two ends.
+  const double dstation = 20.0 * half_length / vessel.lpp_m;
+  const double room = std::min(hydro::max_half_breadth_at(vessel, m.station - dstation),
+                               hydro::max_half_breadth_at(vessel, m.station + dstation));
+  if (std::abs(m.offset_m) + half_breadth >= room)
+    throw InputError(file, field(circular ? "diameter_m" : "breadth_m"),
+                     fmt::format("a moonpool {:g} m wide at {:g} m off the centre line does not fit in the hull, "
+                                 "whose half breadth there is {:.3g} m", 2.0 * half_breadth, m.offset_m, room));
   return m;
 }
 

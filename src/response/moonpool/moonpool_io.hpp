@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/toml_file.hpp"
+#include "hydro/vessel.hpp"
 #include "response/moonpool/moonpool.hpp"
 #include "response/moonpool/moonpool_response.hpp"
 
@@ -20,6 +21,11 @@ namespace workability::response::moonpool {
 /// The [moonpool] table of a manifest, or std::nullopt when the manifest has none.
 [[nodiscard]] std::optional<Moonpool> read_moonpool(const TomlTable& manifest,
                                                     std::optional<double> default_keel_draught_m = std::nullopt);
+
+/// The vessel's [moonpool] (keel opening at the vessel's draught unless given), checked to lie
+/// inside the hull: within the length, within the local breadth at its station and opening no
+/// deeper than the keel. InputError naming vessel.toml and the field otherwise.
+[[nodiscard]] std::optional<Moonpool> read_moonpool(const hydro::VesselModel& vessel);
 
 /// OUT/moonpool_response.csv (docs/formats/moonpool.md): one row per amplitude level, period
 /// and heading, periods ascending within a heading:

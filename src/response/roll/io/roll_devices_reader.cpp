@@ -48,6 +48,36 @@ RollDevices read_roll_devices(const std::string& folder) {
   return read_roll_devices(TomlTable::read_file((std::filesystem::path(folder) / "vessel.toml").string()));
 }
 
+RollDevices read_roll_devices(const hydro::VesselModel& vessel) {
+  if (!vessel.manifest) return RollDevices{};
+  const TomlTable& root = *vessel.manifest;
+  RollDevices d = read_roll_devices(root);
+  const std::string& path = root.file();
+  if (d.bilge_keels) {
+    const TomlTable bk = root.table("bilge_keels");
+    if (d.bilge_keels->length_m > vessel.lpp_m)
+      throw InputError(path, "field " + bk.field("length_m"),
+                       fmt::format("{:g} m is longer than the hull ({:g} m between perpendiculars)",
+                                   d.bilge_keels->length_m, vessel.lpp_m));
+    if (d.bilge_keels->height_m >= 0.25 * vessel.breadth_m)
+      throw InputError(path, "field " + bk.field("height_m"),
+                       fmt::format("{:g} m is a quarter of the breadth ({:g} m) or more: not a bilge keel",
+                                   d.bilge_keels->height_m, vessel.breadth_m));
+  }
+  if (d.tank) {
+    const TomlTable t = root.table("anti_roll_tank");
+    if (d.tank->tank_length_m > vessel.lpp_m)
+      throw InputError(path, "field " + t.field("tank_length_m"),
+                       fmt::format("{:g} m is longer than the hull ({:g} m)", d.tank->tank_length_m, vessel.lpp_m));
+    const double span = d.tank->centre_distance_m + d.tank->wing_tank_width_m;
+    if (span > vessel.breadth_m)
+      throw InputError(path, "field " + t.field("centre_distance_m"),
+                       fmt::format("the wing tanks span {:g} m (centre distance plus one tank width), more than the "
+                                   "breadth {:g} m", span, vessel.breadth_m));
+  }
+  return d;
+}
+
 RollDevices read_roll_devices(const TomlTable& root) {
   const std::string& path = root.file();
   RollDevices d;

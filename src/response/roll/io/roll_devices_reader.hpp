@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "hydro/vessel.hpp"
 #include "response/roll/roll_damping.hpp"
 #include "response/tank/u_tank.hpp"
 
@@ -47,5 +48,8 @@ struct RollDevices {
 [[nodiscard]] RollDevices read_roll_devices(const std::string& folder);
 /// The same from vessel.toml already parsed (hydro::VesselModel::manifest).
 [[nodiscard]] RollDevices read_roll_devices(const TomlTable& manifest);
+/// The vessel's devices, checked to fit its hull: bilge keels no longer than Lpp and lower than
+/// a quarter of the breadth, a tank no longer than Lpp and no wider than the breadth.
+[[nodiscard]] RollDevices read_roll_devices(const hydro::VesselModel& vessel);
 
 }  // namespace workability::response::roll
