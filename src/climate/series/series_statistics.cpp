@@ -315,7 +315,10 @@ std::vector<PersistenceStatistics> persistence(const TimeSeries& series, const s
       acc[m].month = static_cast<unsigned>(m);
     }
     std::array<std::size_t, 13> calm_slots{};
-    for (const auto& [first, size] : segments) {
+    for (const auto& segment : segments) {
+      // Plain variables: clang before 16 (the fuzz build uses clang 14) cannot capture
+      // structured bindings in a lambda.
+      const std::size_t first = segment.first, size = segment.second;
       auto calm = [&](std::size_t i) { return *series.hs_m[first + i] < threshold; };
       for (std::size_t i = 0; i < size; ++i) {
         const unsigned m = month[first + i];
