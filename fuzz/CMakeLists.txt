@@ -1,0 +1,25 @@
+# libFuzzer targets, one per file reader (fuzz/README.md; run them with scripts/fuzz.sh).
+# The top-level WORKABILITY_FUZZ option compiles every library with -fsanitize=fuzzer-no-link;
+# the targets add libFuzzer's main with -fsanitize=fuzzer. Build them with
+# WORKABILITY_SANITIZE=ON as well, so a memory or undefined-behaviour fault is a finding.
+set(WORKABILITY_FUZZ_TARGETS
+  climate_folder transition_matrix states scatter series_csv ndbc series_manifest state_series
+  wamit_1 wamit_3 wamit_4 wamit_9 wamit_hst wamit_frc wamit_out capytaine
+  vessel_toml hull_sections criteria study rao_csv)
+
+foreach(name IN LISTS WORKABILITY_FUZZ_TARGETS)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_compile_features(fuzz_${name} PRIVATE cxx_std_20)
+  target_include_directories(fuzz_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Companion files of the multi-file readers come from the source tree (climates/, vessels/).
+  target_compile_definitions(fuzz_${name} PRIVATE WORKABILITY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE workability::workability workability_warnings)
+endforeach()
+
+# The list, for scripts/fuzz.sh.
+file(WRITE ${CMAKE_BINARY_DIR}/fuzz-targets.txt "")
+foreach(name IN LISTS WORKABILITY_FUZZ_TARGETS)
+  file(APPEND ${CMAKE_BINARY_DIR}/fuzz-targets.txt "fuzz_${name}\n")
+endforeach()
