@@ -1,9 +1,11 @@
 #include "core/toml_file.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <toml.hpp>
@@ -32,12 +34,57 @@ std::string first_line(const std::string& s) {
 }
 
 const toml::value& value_of(const void* n) { return *static_cast<const toml::value*>(n); }
+
+/// The 1-based line of the first byte that does not continue a valid UTF-8 sequence (overlong
+/// forms, surrogates and code points above U+10FFFF included), or 0 when the text is valid.
+std::size_t first_invalid_utf8_line(std::string_view text) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    // Lead byte: the sequence's length, its payload bits and the smallest code point it may carry.
+    std::size_t length = 0;
+    std::uint32_t code = 0, min = 0;
+    if ((c & 0xE0) == 0xC0) {
+      length = 2;
+      code = c & 0x1Fu;
+      min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      length = 3;
+      code = c & 0x0Fu;
+      min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      length = 4;
+      code = c & 0x07u;
+      min = 0x10000;
+    } else {
+      return line;
+    }
+    if (i + length > text.size()) return line;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      if ((next & 0xC0) != 0x80) return line;
+      code = (code << 6) | (next & 0x3Fu);
+    }
+    if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return line;
+    i += length;
+  }
+  return 0;
+}
 }  // namespace
 
 TomlTable::TomlTable(std::shared_ptr<const Node> root, const void* node, std::string file, std::string prefix)
     : root_(std::move(root)), node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
 TomlTable TomlTable::parse(const std::string& text, const std::string& path) {
+  // TOML documents are UTF-8. Checked here, before toml11 sees the text: toml11 3.7 reads
+  // outside its buffer while reporting invalid UTF-8 in a literal string.
+  if (const std::size_t line = first_invalid_utf8_line(text))
+    throw InputError(path, fmt::format("line {}", line), "not valid UTF-8 (a TOML file must be UTF-8 text)");
   try {
     std::istringstream in(text);
     auto root = std::make_shared<Node>(Node{toml::parse(in, path)});
