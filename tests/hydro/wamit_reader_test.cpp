@@ -5,6 +5,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "hydro/interpolation.hpp"
 #include "hydro/io/wamit.hpp"
@@ -269,4 +271,32 @@ TEST(HydroInterpolation, LinearInFrequencyAndHeadingAndRefusesToExtrapolate) {
             tanker() + ": omega = 0.01 rad/s: outside the available range 0.0383402 .. 5.98399 rad/s; refusing to extrapolate");
   EXPECT_EQ(test::input_error_message([&] { (void)hydro::interpolate(db, {}, {200 * std::numbers::pi / 180}); }),
             tanker() + ": heading = 200 deg: outside the available range 0 .. 180 deg; refusing to extrapolate");
+}
+
+// Hostile input (fuzz/): every malformed table is an InputError naming the file and line, and
+// none allocates more than its rows justify.
+TEST(WamitReader, HostileTablesAreInputErrors) {
+  const auto dir = test::temporary_folder("wamit_hostile");
+  const auto path = [&](const char* name) { return (dir / name).string(); };
+  // A denormal period: 2 pi / PER is infinite, which matched no frequency of the axis.
+  test::write_file(dir / "tiny.3", "1e-320 180 1 1 0 1 0\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_wamit_complex_table(path("tiny.3")); }),
+            path("tiny.3") + ": line 1: PER: period 1e-320 s gives no finite frequency");
+  test::write_file(dir / "beta.3", "10 1e308 1 1 0 1 0\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_wamit_complex_table(path("beta.3")); }),
+            path("beta.3") + ": line 1: BETA: expected a wave heading in [-360, 360] deg, got 1e+308");
+  // Scattered periods and headings: n rows would have asked for an n x n grid.
+  std::string scattered;
+  for (int k = 1; k <= 3; ++k) scattered += fmt::format("{} {} 1 1 0 1 0\n", k, 10 * k);
+  test::write_file(dir / "scattered.3", scattered);
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_wamit_complex_table(path("scattered.3")); }),
+            path("scattered.3") + ": 3 periods x 3 headings need at least 9 rows, the file has 3: not a complete WAMIT table");
+  test::write_file(dir / "drift.9", "10 1e308 1e308 1 1 0 1 0\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_wamit_mean_drift(path("drift.9"), {0.6}, {0.0}, 1025, 9.81, 1); }),
+            path("drift.9") + ": line 1: BETA1: expected a wave heading in [-360, 360] deg, got 1e+308");
+  // The .1 with a denormal period (the case's other files are never reached).
+  test::write_file(dir / "c.1", "1e-320 1 1 1 1\n");
+  test::write_file(dir / "c.frc", "c\n1 0 1 1 0 0 0 0 0\n1025\n0 0 0\n0\n0\n0\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_wamit(path("c")); }),
+            path("c") + ".1: line 1: PER: period 1e-320 s gives no finite frequency");
 }

@@ -83,7 +83,21 @@ int rotational(int i) { return i >= 3 ? 1 : 0; }
 double omega_from_column(const std::string& path, const Line& line, double value, bool is_period) {
   if (!(value > 0.0))
     throw InputError(path, line_where(line), fmt::format("PER: expected a period or frequency > 0, got {}", value));
-  return is_period ? two_pi / value : value;
+  // A period below about 1e-308 s gives an infinite omega, which no tolerance matches: the
+  // frequency axis would then lose the row.
+  const double omega = is_period ? two_pi / value : value;
+  if (!std::isfinite(omega))
+    throw InputError(path, line_where(line), fmt::format("PER: period {} s gives no finite frequency", value));
+  return omega;
+}
+
+/// BETA in degrees: finite and within one turn either way, so that its radians stay finite and
+/// comparable.
+double heading_at(const std::string& path, const Line& line, std::size_t k, const std::string& field) {
+  const double beta_deg = number_at(path, line, k, field);
+  if (std::abs(beta_deg) > 360.0)
+    throw InputError(path, line_where(line), fmt::format("{}: expected a wave heading in [-360, 360] deg, got {}", field, beta_deg));
+  return beta_deg;
 }
 
 /// Index of `value` in `axis` (relative tolerance 1e-6, WAMIT writes 7 digits), or npos.
@@ -269,7 +283,7 @@ WamitComplexTable read_wamit_complex_table(const std::string& path, bool input_i
                        fmt::format("expected 7 values 'PER BETA I Mod Pha Re Im', found {}", line.tokens.size()));
     const double per = number_at(path, line, 0, "PER");
     const double omega = omega_from_column(path, line, per, input_is_period);
-    const double beta_deg = number_at(path, line, 1, "BETA");
+    const double beta_deg = heading_at(path, line, 1, "BETA");
     const int mode = mode_at(path, line, 2, "I");
     const double mod = number_at(path, line, 3, "Mod");
     const double pha = number_at(path, line, 4, "Pha");
@@ -292,6 +306,13 @@ WamitComplexTable read_wamit_complex_table(const std::string& path, bool input_i
                        fmt::format("Mod/Pha ({}, {} deg) disagree with Re/Im ({}, {})", e.mod, e.pha_deg, e.value.real(),
                                    e.value.imag()));
   }
+  // Every (PER, BETA) pair of a run has its rows, so a table cannot have more pairs than rows;
+  // refusing that here keeps a file of scattered periods and headings from allocating a grid
+  // of their product (thousands of rows would ask for gigabytes).
+  if (t.omega_rad_s.size() * t.heading_rad.size() > entries.size())
+    throw InputError(path, "", fmt::format("{} periods x {} headings need at least {} rows, the file has {}: not a complete "
+                                           "WAMIT table", t.omega_rad_s.size(), t.heading_rad.size(),
+                                           t.omega_rad_s.size() * t.heading_rad.size(), entries.size()));
   std::sort(t.omega_rad_s.begin(), t.omega_rad_s.end());
   std::sort(t.heading_rad.begin(), t.heading_rad.end());
   const std::size_t nb = t.heading_rad.size();
@@ -400,7 +421,7 @@ std::vector<Vector6> read_wamit_mean_drift(const std::string& path, const std::v
                        fmt::format("expected 8 values 'PER BETA1 BETA2 I Mod Pha Re Im', found {}", line.tokens.size()));
     const double per = number_at(path, line, 0, "PER");
     const double omega = omega_from_column(path, line, per, input_is_period);
-    const double b1 = number_at(path, line, 1, "BETA1"), b2 = number_at(path, line, 2, "BETA2");
+    const double b1 = heading_at(path, line, 1, "BETA1"), b2 = heading_at(path, line, 2, "BETA2");
     // I = -4, -5, -6: WAMIT's second set of drift moments (the same moments by its other
     // definition, equal here to 1e-4); the positive modes are kept.
     if (const int i = integer_at(path, line, 3, "I"); i >= -6 && i <= -4) continue;
