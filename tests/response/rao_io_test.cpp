@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "response/io/rao_csv.hpp"
 #include "response/io/wamit_rao.hpp"
@@ -102,4 +104,21 @@ TEST(WamitRaoReader, RotationsAreDividedByUlen) {
   EXPECT_DOUBLE_EQ(std::abs(r.at(0, 0)(2)), 1.0);
   EXPECT_DOUBLE_EQ(r.at(0, 0)(4).imag(), -0.04);  // xi = xibar A / ULEN
   EXPECT_NEAR(r.omega_rad_s[0], 2 * std::numbers::pi / 10.0, 1e-12);
+}
+
+// Hostile input (fuzz/): rows of scattered frequencies and headings are refused as an
+// incomplete grid without allocating the grid of their product first.
+TEST(RaoCsv, ScatteredRowsAreAnIncompleteGridWithoutTheGrid) {
+  std::string text = "period_s,omega_rad_s,heading_deg,dof,amplitude,phase_deg\n";
+  for (int k = 1; k <= 3000; ++k) {
+    const double omega = 0.001 * k;
+    text += fmt::format("{:.17g},{:.17g},{:.17g},heave,1,0\n", 2.0 * std::numbers::pi / omega, omega, 0.1 * k);
+  }
+  EXPECT_EQ(test::input_error_message([&] { (void)response::parse_rao_csv(text, "r.csv"); }),
+            "r.csv: incomplete grid: no row for omega 0.001 rad/s, heading 0.1 deg, dof surge");
+  // The first repeat in file order is named, as before.
+  const std::string header = "period_s,omega_rad_s,heading_deg,dof,amplitude,phase_deg\n";
+  const std::string row = "15.70796327,0.4,90,roll,1,0\n", other = "15.70796327,0.4,90,heave,1,0\n";
+  EXPECT_EQ(test::input_error_message([&] { (void)response::parse_rao_csv(header + row + other + other + row, "r.csv"); }),
+            "r.csv: line 4: this (omega, heading, dof) appears a second time");
 }

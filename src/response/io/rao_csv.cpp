@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -101,22 +102,31 @@ RaoSet parse_rao_csv(const std::string& text, const std::string& path) {
   for (std::size_t k : ow) r.omega_rad_s.push_back(omegas[k]);
   for (std::size_t k : ob) r.heading_rad.push_back(headings[k] / rad_to_deg);
   const std::size_t nb = r.heading_rad.size();
-  r.rao.assign(r.omega_rad_s.size() * nb, hydro::ComplexVector6::Zero());
-  std::vector<unsigned char> seen(r.rao.size() * 6, 0);
-  for (const auto& e : entries) {
-    const std::size_t k = rw[e.iw] * nb + rb[e.ib];
-    unsigned char& s = seen[k * 6 + static_cast<std::size_t>(e.dof)];
-    if (s) throw InputError(path, fmt::format("line {}", e.line), "this (omega, heading, dof) appears a second time");
-    s = 1;
-    r.rao[k](e.dof) = e.value;
+  // Each row's place in the grid, (omega, heading) cell * 6 + dof. Sorting the places finds a
+  // repeated or a missing row before the grid is allocated: a file of scattered frequencies and
+  // headings would otherwise ask for their product (gigabytes for a few thousand rows).
+  std::vector<std::pair<std::size_t, std::size_t>> place(entries.size());  // (place, entry)
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    place[k] = {(rw[entries[k].iw] * nb + rb[entries[k].ib]) * 6 + static_cast<std::size_t>(entries[k].dof), k};
+  std::sort(place.begin(), place.end());
+  // The repeat that comes first in the file (within equal places, entries are in file order).
+  std::optional<std::size_t> repeat;
+  for (std::size_t i = 1; i < place.size(); ++i)
+    if (place[i].first == place[i - 1].first && (!repeat || place[i].second < *repeat)) repeat = place[i].second;
+  if (repeat)
+    throw InputError(path, fmt::format("line {}", entries[*repeat].line), "this (omega, heading, dof) appears a second time");
+  // Distinct places are complete when they are 0, 1, 2, ...: the first gap is the missing row.
+  const std::size_t grid = r.omega_rad_s.size() * nb * 6;
+  std::size_t missing = 0;
+  while (missing < place.size() && place[missing].first == missing) ++missing;
+  if (missing < grid) {
+    const std::size_t cell = missing / 6;
+    throw InputError(path, "",
+                     fmt::format("incomplete grid: no row for omega {} rad/s, heading {} deg, dof {}", r.omega_rad_s[cell / nb],
+                                 r.heading_rad[cell % nb] * rad_to_deg, hydro::to_string(static_cast<hydro::Dof>(missing % 6))));
   }
-  for (std::size_t k = 0; k < seen.size(); ++k)
-    if (!seen[k]) {
-      const std::size_t cell = k / 6;
-      throw InputError(path, "",
-                       fmt::format("incomplete grid: no row for omega {} rad/s, heading {} deg, dof {}", r.omega_rad_s[cell / nb],
-                                   r.heading_rad[cell % nb] * rad_to_deg, hydro::to_string(static_cast<hydro::Dof>(k % 6))));
-    }
+  r.rao.assign(r.omega_rad_s.size() * nb, hydro::ComplexVector6::Zero());
+  for (const auto& e : entries) r.rao[rw[e.iw] * nb + rb[e.ib]](e.dof) = e.value;
   r.source = path;
   return r;
 }
