@@ -171,3 +171,19 @@ TEST(SeriesManifest, NamesTheFileFormatAndColumnsAndRejectsUnknownKeys) {
   EXPECT_NE(test::input_error_message([&] { (void)read_series_manifest(bad.string()); }).find("hs"), std::string::npos);
   EXPECT_THROW((void)read_series_manifest(bad.string()), InputError);
 }
+
+// Hostile input (fuzz/): a date far from the others, or a date field too large for an int, is
+// an InputError naming the file before anything is allocated or converted.
+TEST(SeriesReader, AbsurdSpansAndDatesAreInputErrors) {
+  const auto dir = test::temporary_folder("series_hostile");
+  // Three records, two of them a second apart: a 1 s step from 1900 to 2100.
+  const auto csv = test::write_file(dir / "span.csv", "time,hs\n1900-01-01 00:00:00,1\n1900-01-01 00:00:01,1\n2100-01-01 00:00:00,1\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)read_csv_series(csv.string(), csv_options("hs", "", "")); }),
+            csv.string() + ": time step: 3 records from 1900-01-01 00:00 to 2100-01-01 00:00 on a 0.000277778 h step would be "
+                           "6311433601 slots, 6311433598 of them missing: check the dates and the time step");
+  SeriesReadOptions o;
+  o.columns.hs = "WVHT";
+  const auto year = test::write_file(dir / "year.txt", "#YY  MM DD hh mm WVHT\n1e20 01 01 00 00 1.0\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)read_ndbc(year.string(), o); }),
+            year.string() + ": line 2, column YY: expected an integer, got '1e20'");
+}

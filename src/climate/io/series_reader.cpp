@@ -99,6 +99,16 @@ TimeSeries build_grid(const std::string& path, Records& r, const SeriesReadOptio
   s.step_s = step;
   const std::int64_t span = r.time_s.back() - r.time_s.front();
   const auto slots = static_cast<std::size_t>(span / step) + 1;
+  // The grid holds every slot from the first record to the last. A step that is far too small
+  // for the records' span (a stray date centuries away, a 1 s spacing among hourly records)
+  // would make it allocate gigabytes for a few records; a series with more than 99 % of its
+  // slots missing, or more slots than a century at one a minute, is refused first.
+  constexpr std::size_t max_slots = 100ull * 366 * 24 * 60;
+  if (slots > max_slots || slots / 100 > r.time_s.size())
+    throw InputError(path, "time step",
+                     fmt::format("{} records from {} to {} on a {:g} h step would be {} slots, {} of them missing: check the "
+                                 "dates and the time step", r.time_s.size(), format_utc(r.time_s.front()),
+                                 format_utc(r.time_s.back()), static_cast<double>(step) / 3600.0, slots, slots - r.time_s.size()));
   s.absent_records = slots - r.time_s.size();
   std::array<Column*, 5> out{&s.hs_m, &s.tz_s, &s.tp_s, &s.direction_deg, &s.wind_speed_m_s};
   for (std::size_t v = 0; v < 5; ++v)
@@ -201,7 +211,8 @@ TimeSeries read_ndbc(const std::string& path, const SeriesReadOptions& options) 
                        fmt::format("expected {} fields as in the header, got {}", header.size(), cells.size()));
     auto integer = [&](std::size_t j) {
       const auto v = csv::to_number(cells[j]);
-      if (!v || *v != std::floor(*v))
+      // Dates and times are small: the bound keeps the conversion to int defined.
+      if (!v || *v != std::floor(*v) || std::abs(*v) > 1e6)
         throw InputError(path, fmt::format("line {}, column {}", line_no, header[j]), "expected an integer, got '" + cells[j] + "'");
       return static_cast<int>(*v);
     };
