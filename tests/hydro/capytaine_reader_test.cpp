@@ -102,3 +102,35 @@ TEST(CapytaineReader, BadFilesNameTheFileAndVariable) {
     EXPECT_STREQ(e.what(), (path + ": variable wave_direction: missing (expected a Capytaine dataset from capytaine.io.xarray)").c_str());
   }
 }
+
+// Hostile input (fuzz/): the header alone decides a variable's dimension lengths, so a
+// coordinate defined on another dimension than the table's must be refused, not indexed past.
+TEST(CapytaineReader, DimensionLengthsMustMatchTheCoordinates) {
+  const auto dir = test::temporary_folder("capytaine_hostile");
+  const auto path = (dir / "mismatch.nc").string();
+  int id = 0, freq = 0, omega = 0, beta = 0, rad = 0, inf = 0, v = 0;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id), NC_NOERR);
+  nc_def_dim(id, "freq", 3, &freq);
+  nc_def_dim(id, "omega", 1, &omega);
+  nc_def_dim(id, "wave_direction", 1, &beta);
+  nc_def_dim(id, "radiating_dof", 1, &rad);
+  nc_def_dim(id, "influenced_dof", 1, &inf);
+  int w = 0, b = 0, r = 0, i = 0;
+  nc_def_var(id, "omega", NC_DOUBLE, 1, &freq, &w);  // three frequencies on a dimension of its own
+  nc_def_var(id, "wave_direction", NC_DOUBLE, 1, &beta, &b);
+  nc_def_var(id, "radiating_dof", NC_STRING, 1, &rad, &r);
+  nc_def_var(id, "influenced_dof", NC_STRING, 1, &inf, &i);
+  const int dims[3] = {omega, rad, inf};
+  nc_def_var(id, "added_mass", NC_DOUBLE, 3, dims, &v);
+  nc_enddef(id);
+  const double omegas[3] = {0.5, 1.0, 1.5}, directions[1] = {3.14}, a[1] = {1.0};
+  const char* heave[1] = {"Heave"};
+  nc_put_var_double(id, w, omegas);
+  nc_put_var_double(id, b, directions);
+  nc_put_var_string(id, r, heave);
+  nc_put_var_string(id, i, heave);
+  nc_put_var_double(id, v, a);
+  nc_close(id);
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_capytaine(path); }),
+            path + ": variable added_mass: dimension 'omega' has length 1, expected 3 (as its coordinate has)");
+}

@@ -67,8 +67,7 @@ class NcFile {
   }
   [[nodiscard]] std::vector<double> doubles(const std::string& name) const {
     const int v = var(name);
-    const auto s = shape(name);
-    const std::size_t count = std::accumulate(s.begin(), s.end(), std::size_t{1}, std::multiplies<>());
+    const std::size_t count = value_count(name);
     std::vector<double> values(count);
     const int status = nc_get_var_double(id_, v, values.data());
     if (status != NC_NOERR) throw InputError(path_, "variable " + name, std::string("cannot be read as numbers: ") + nc_strerror(status));
@@ -87,8 +86,7 @@ class NcFile {
     nc_type type = 0;
     nc_inq_vartype(id_, v, &type);
     if (type != NC_STRING) throw InputError(path_, "variable " + name, "expected string labels");
-    const auto s = shape(name);
-    const std::size_t count = std::accumulate(s.begin(), s.end(), std::size_t{1}, std::multiplies<>());
+    const std::size_t count = value_count(name);
     std::vector<char*> raw(count, nullptr);
     if (nc_get_var_string(id_, v, raw.data()) != NC_NOERR) throw InputError(path_, "variable " + name, "cannot read the labels");
     std::vector<std::string> out;
@@ -99,6 +97,23 @@ class NcFile {
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
+  /// The number of values of a variable, refused before anything is allocated when it is
+  /// absurd: a header may declare dimensions of billions (or, multiplied, more than size_t
+  /// holds) in a file of a few bytes. A Capytaine dataset of a thousand frequencies, a hundred
+  /// directions and six DOFs has under a million values per variable.
+  [[nodiscard]] std::size_t value_count(const std::string& name) const {
+    constexpr std::size_t max_values = std::size_t{1} << 27;  // 1 GiB of doubles
+    std::size_t count = 1;
+    for (const std::size_t len : shape(name)) {
+      if (len != 0 && count > max_values / len)
+        throw InputError(path_, "variable " + name,
+                         fmt::format("its dimensions ({}) give more than {} values: not a Capytaine dataset",
+                                     fmt::join(shape(name), " x "), max_values));
+      count *= len;
+    }
+    return count;
+  }
+
   std::string path_;
   int id_ = -1;
 };
@@ -108,9 +123,17 @@ struct Indexed {
   std::vector<double> values;
   std::vector<std::string> dims;
   std::vector<std::size_t> shape;
-  [[nodiscard]] std::size_t axis(const NcFile& f, const std::string& var, const std::string& dim) const {
+  /// The position of dimension `dim`, whose length must be `length` (the coordinate or label
+  /// count that indexes it): the file's header alone decides both, so a mismatch would
+  /// otherwise index outside the values.
+  [[nodiscard]] std::size_t axis(const NcFile& f, const std::string& var, const std::string& dim, std::size_t length) const {
     for (std::size_t k = 0; k < dims.size(); ++k)
-      if (dims[k] == dim) return k;
+      if (dims[k] == dim) {
+        if (shape[k] != length)
+          throw InputError(f.path(), "variable " + var,
+                           fmt::format("dimension '{}' has length {}, expected {} (as its coordinate has)", dim, shape[k], length));
+        return k;
+      }
     throw InputError(f.path(), "variable " + var, "has no dimension '" + dim + "'");
   }
   [[nodiscard]] double at(const std::vector<std::pair<std::size_t, std::size_t>>& axis_index) const {
@@ -177,7 +200,8 @@ HydroDB read_capytaine(const std::string& path) {
   // Radiation: A_ours(i = influenced, j = radiating).
   auto radiation = [&](const std::string& name, std::vector<Matrix6>& out) {
     const Indexed v = read_indexed(f, name, 3);
-    const std::size_t aw = v.axis(f, name, "omega"), ar = v.axis(f, name, "radiating_dof"), ai = v.axis(f, name, "influenced_dof");
+    const std::size_t aw = v.axis(f, name, "omega", nw), ar = v.axis(f, name, "radiating_dof", radiating.size()),
+                      ai = v.axis(f, name, "influenced_dof", influenced.size());
     out.assign(nw, Matrix6::Zero());
     for (std::size_t k = 0; k < nw; ++k)
       for (std::size_t r = 0; r < radiating.size(); ++r)
@@ -188,9 +212,10 @@ HydroDB read_capytaine(const std::string& path) {
   radiation("radiation_damping", db.radiation_damping);
 
   // Complex labels: which index of the `complex` dimension is the real part.
-  std::size_t re = 0, im = 1;
+  std::size_t re = 0, im = 1, complex_count = 2;
   if (f.has("complex")) {
     const auto labels = f.strings("complex");
+    complex_count = labels.size();
     const auto find = [&](const char* l) {
       const auto it = std::find(labels.begin(), labels.end(), l);
       if (it == labels.end()) throw InputError(path, "variable complex", "expected the labels 're' and 'im'");
@@ -201,8 +226,8 @@ HydroDB read_capytaine(const std::string& path) {
   }
   auto excitation = [&](const std::string& name, std::vector<ComplexVector6>& out) {
     const Indexed v = read_indexed(f, name, 4);
-    const std::size_t ac = v.axis(f, name, "complex"), aw = v.axis(f, name, "omega"), ab = v.axis(f, name, "wave_direction"),
-                      ai = v.axis(f, name, "influenced_dof");
+    const std::size_t ac = v.axis(f, name, "complex", complex_count), aw = v.axis(f, name, "omega", nw),
+                      ab = v.axis(f, name, "wave_direction", nb), ai = v.axis(f, name, "influenced_dof", influenced.size());
     out.assign(nw * nb, ComplexVector6::Zero());
     for (std::size_t k = 0; k < nw; ++k)
       for (std::size_t b = 0; b < nb; ++b)
@@ -226,7 +251,8 @@ HydroDB read_capytaine(const std::string& path) {
 
   auto matrix = [&](const std::string& name) {
     const Indexed v = read_indexed(f, name, 2);
-    const std::size_t ai = v.axis(f, name, "influenced_dof"), ar = v.axis(f, name, "radiating_dof");
+    const std::size_t ai = v.axis(f, name, "influenced_dof", influenced.size()),
+                      ar = v.axis(f, name, "radiating_dof", radiating.size());
     Matrix6 m = Matrix6::Zero();
     for (std::size_t i = 0; i < influenced.size(); ++i)
       for (std::size_t r = 0; r < radiating.size(); ++r) m(influenced[i], radiating[r]) = v.at({{ai, i}, {ar, r}});
