@@ -4,7 +4,7 @@
 # WORKABILITY_SANITIZE=ON as well, so a memory or undefined-behaviour fault is a finding.
 set(WORKABILITY_FUZZ_TARGETS
   climate_folder transition_matrix states scatter series_csv ndbc series_manifest state_series
-  wamit_1 wamit_3 wamit_4 wamit_9 wamit_hst wamit_frc wamit_out capytaine
+  wamit_1 wamit_3 wamit_4 wamit_9 wamit_hst wamit_frc wamit_out capytaine capytaine_dataset
   vessel_toml hull_sections criteria study rao_csv)
 
 foreach(name IN LISTS WORKABILITY_FUZZ_TARGETS)
@@ -17,6 +17,8 @@ foreach(name IN LISTS WORKABILITY_FUZZ_TARGETS)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(fuzz_${name} PRIVATE workability::workability workability_warnings)
 endforeach()
+# This one writes its dataset through the netCDF library itself.
+target_link_libraries(fuzz_capytaine_dataset PRIVATE netCDF::netcdf)
 
 # The list, for scripts/fuzz.sh.
 file(WRITE ${CMAKE_BINARY_DIR}/fuzz-targets.txt "")

@@ -94,6 +94,7 @@ assemble_seeds() {
   seed_text fuzz_series_csv example.csv $'#NORA3_wave_sub DATA\ntime,hs,tm2,tp,wind_speed_10m\n2000-01-01 00:00:00,0.79,2.86,3.91,5.1\n2000-01-01 01:00:00,0.81,2.90,4.02,5.3\n2000-01-01 03:00:00,,2.95,4.10,NA\n'
   seed_text fuzz_ndbc example.dat $'#YY  MM DD hh mm WDIR WSPD GST  WVHT   DPD   APD MWD   PRES  ATMP  WTMP  DEWP  VIS  TIDE\n#yr  mo dy hr mn degT m/s  m/s     m   sec   sec degT   hPa  degC  degC  degC   mi    ft\n2012 01 01 00 50 296  5.5  6.3  0.89  5.56  4.60 999 1007.8 999.0 999.0 999.0 99.0 99.00\n2012 01 01 01 50 300  5.8  6.9  0.93  5.88  4.71 290 1008.1 999.0 999.0 999.0 99.0 99.00\n'
   seed_text fuzz_series_manifest example.toml $'file = "buoy.dat"\nformat = "ndbc"\ntime_step_h = 1\nhs_column = "WVHT"\ntz_column = "APD"\ntp_column = "none"\n'
+  seed_text fuzz_capytaine_dataset empty ""
   seed_text fuzz_state_series example.csv $'time_utc,state\n2000-01-01 00:00,1\n2000-01-01 03:00,2\n2000-01-01 09:00,8\n'
   seed_text fuzz_rao_csv example.csv "$(printf '%s\n' '# RAOs' 'period_s,omega_rad_s,heading_deg,dof,amplitude,phase_deg'
     for dof in surge sway heave roll pitch yaw; do for h in 90 180; do
@@ -127,7 +128,7 @@ assemble_seeds() {
 }
 
 assemble_seeds
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 status=0
 printf '%-26s %12s %8s %8s %8s %s\n' target executions seconds corpus findings "" | tee "$build/fuzz-summary.txt"
