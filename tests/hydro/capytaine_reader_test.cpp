@@ -134,3 +134,20 @@ TEST(CapytaineReader, DimensionLengthsMustMatchTheCoordinates) {
   EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_capytaine(path); }),
             path + ": variable added_mass: dimension 'omega' has length 1, expected 3 (as its coordinate has)");
 }
+
+// Hostile input (fuzz/): numbers asked of a string variable are refused by type; reading them
+// through the library leaked the strings it had read.
+TEST(CapytaineReader, NumbersFromStringLabelsAreRefusedByType) {
+  const auto dir = test::temporary_folder("capytaine_types");
+  const auto path = (dir / "labels.nc").string();
+  int id = 0, dim = 0, var = 0;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &id), NC_NOERR);
+  nc_def_dim(id, "omega", 1, &dim);
+  nc_def_var(id, "omega", NC_STRING, 1, &dim, &var);
+  nc_enddef(id);
+  const char* label[1] = {"Surge"};
+  nc_put_var_string(id, var, label);
+  nc_close(id);
+  EXPECT_EQ(test::input_error_message([&] { (void)hydro::read_capytaine(path); }),
+            path + ": variable omega: expected numbers (a numeric netCDF type)");
+}

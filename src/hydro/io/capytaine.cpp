@@ -67,6 +67,12 @@ class NcFile {
   }
   [[nodiscard]] std::vector<double> doubles(const std::string& name) const {
     const int v = var(name);
+    // Numbers only: asked for doubles from string labels, the library reads the strings and
+    // then fails the conversion without freeing them.
+    nc_type type = 0;
+    nc_inq_vartype(id_, v, &type);
+    if (type < NC_BYTE || type > NC_UINT64 || type == NC_CHAR)
+      throw InputError(path_, "variable " + name, "expected numbers (a numeric netCDF type)");
     const std::size_t count = value_count(name);
     std::vector<double> values(count);
     const int status = nc_get_var_double(id_, v, values.data());
@@ -88,7 +94,10 @@ class NcFile {
     if (type != NC_STRING) throw InputError(path_, "variable " + name, "expected string labels");
     const std::size_t count = value_count(name);
     std::vector<char*> raw(count, nullptr);
-    if (nc_get_var_string(id_, v, raw.data()) != NC_NOERR) throw InputError(path_, "variable " + name, "cannot read the labels");
+    if (nc_get_var_string(id_, v, raw.data()) != NC_NOERR) {
+      nc_free_string(count, raw.data());  // what was read before the failure (the rest stays null)
+      throw InputError(path_, "variable " + name, "cannot read the labels");
+    }
     std::vector<std::string> out;
     for (char* p : raw) out.emplace_back(p ? p : "");
     nc_free_string(count, raw.data());
