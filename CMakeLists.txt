@@ -97,8 +97,9 @@ if(WORKABILITY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-
-if(WORKABILITY_FUZZ)
+# fuzz/: the libFuzzer targets (WORKABILITY_FUZZ), or with the tests their replay over the
+# stored crashers.
+if(WORKABILITY_FUZZ OR WORKABILITY_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 

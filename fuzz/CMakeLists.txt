@@ -7,6 +7,25 @@ set(WORKABILITY_FUZZ_TARGETS
   wamit_1 wamit_3 wamit_4 wamit_9 wamit_hst wamit_frc wamit_out capytaine capytaine_dataset
   vessel_toml hull_sections criteria study rao_csv)
 
+if(NOT WORKABILITY_FUZZ)
+  # Without libFuzzer (the normal and the sanitizer builds): each target with stored crashers
+  # becomes replay_<name>, a plain program over files, and a test hostile.fuzz_crashers.<name>.
+  foreach(name IN LISTS WORKABILITY_FUZZ_TARGETS)
+    file(GLOB crashers ${PROJECT_SOURCE_DIR}/tests/hostile/fuzz-crashers/${name}/*)
+    if(NOT crashers)
+      continue()
+    endif()
+    add_executable(replay_${name} fuzz_${name}.cpp replay_main.cpp)
+    target_compile_features(replay_${name} PRIVATE cxx_std_20)
+    target_include_directories(replay_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(replay_${name} PRIVATE WORKABILITY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(replay_${name} PRIVATE workability::workability)
+    add_test(NAME hostile.fuzz_crashers.${name} COMMAND replay_${name} ${crashers})
+    set_tests_properties(hostile.fuzz_crashers.${name} PROPERTIES LABELS hostile)
+  endforeach()
+  return()
+endif()
+
 foreach(name IN LISTS WORKABILITY_FUZZ_TARGETS)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_compile_features(fuzz_${name} PRIVATE cxx_std_20)

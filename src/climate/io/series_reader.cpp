@@ -108,11 +108,10 @@ TimeSeries build_grid(const std::string& path, Records& r, const SeriesReadOptio
                                  max_series_slots));
   const auto slots = static_cast<std::size_t>(span / step) + 1;
   // The grid holds every slot from the first record to the last. A step that is far too small
-  // for the records' span (a stray date centuries away, a 1 s spacing among hourly records)
-  // would make it allocate gigabytes for a few records; a series with more than 99 % of its
-  // slots missing, or more slots than a century at one a minute, is refused first.
-  constexpr std::size_t max_slots = 100ull * 366 * 24 * 60;
-  if (slots > max_slots || slots / 100 > r.time_s.size())
+  // for the records' span (a stray date far away, a 1 s spacing among hourly records) would
+  // make it allocate far more than the records; a series with more than 99 % of its slots
+  // missing is refused as well as one beyond the bound above.
+  if (slots / 100 > r.time_s.size())
     throw InputError(path, "time step",
                      fmt::format("{} records from {} to {} on a {:g} h step would be {} slots, {} of them missing: check the "
                                  "dates and the time step", r.time_s.size(), format_utc(r.time_s.front()),

@@ -326,11 +326,6 @@ WamitComplexTable read_wamit_complex_table(const std::string& path, bool input_i
   std::sort(t.omega_rad_s.begin(), t.omega_rad_s.end());
   std::sort(t.heading_rad.begin(), t.heading_rad.end());
   const std::size_t nb = t.heading_rad.size();
-  // A complete grid has a row per (period, heading) at least: fewer rows cannot be one, and
-  // the check comes before the grid is allocated.
-  if (static_cast<double>(t.omega_rad_s.size()) * static_cast<double>(nb) > static_cast<double>(entries.size()))
-    throw InputError(path, "", fmt::format("incomplete grid: {} periods x {} headings, but only {} rows",
-                                           t.omega_rad_s.size(), nb, entries.size()));
   t.values.assign(t.omega_rad_s.size() * nb, ComplexVector6::Zero());
   std::vector<unsigned char> seen(t.values.size() * 6, 0);
   for (const auto& e : entries) {
