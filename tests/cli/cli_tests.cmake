@@ -162,3 +162,10 @@ file(WRITE ${HOSTILE}/transient/m.csv "state,1,2,3\n1,0,1,0\n2,0,0.9,0.1\n3,0,0.
 workability_cli_error(reducible_chain_in_jobs "identity/m.csv: .*reducible.*no one climate to start a job from" jobs --climate ${HOSTILE}/identity --workable-states 1 --job-hours 24)
 workability_cli_error(reducible_chain_in_climate "identity/m.csv: .*reducible" climate --climate ${HOSTILE}/identity)
 workability_cli_error(job_that_can_never_start "--job-hours: the job can never start" jobs --climate ${HOSTILE}/transient --workable-states 1 --job-hours 24)
+
+# SIGTERM (as SIGINT) stops a long run within a block of work: exit status 130, one line, and
+# no output folder (core/interrupt.hpp).
+add_test(NAME cli.interrupted_run_leaves_no_output
+         COMMAND sh -c "rm -rf ${CLI_OUT}/interrupted; ${WK} -q jobs --climate ${NS} --workable-states 3 --job-hours 240 --method monte-carlo --realisations 100000000 --out ${CLI_OUT}/interrupted & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo status=$?; if [ -e ${CLI_OUT}/interrupted ]; then echo left-behind; else echo clean; fi")
+set_tests_properties(cli.interrupted_run_leaves_no_output PROPERTIES PASS_REGULAR_EXPRESSION
+  "interrupted; no output was written\nstatus=130\nclean")

@@ -179,8 +179,13 @@ TEST(SeriesReader, AbsurdSpansAndDatesAreInputErrors) {
   // Three records, two of them a second apart: a 1 s step from 1900 to 2100.
   const auto csv = test::write_file(dir / "span.csv", "time,hs\n1900-01-01 00:00:00,1\n1900-01-01 00:00:01,1\n2100-01-01 00:00:00,1\n");
   EXPECT_EQ(test::input_error_message([&] { (void)read_csv_series(csv.string(), csv_options("hs", "", "")); }),
-            csv.string() + ": time step: 3 records from 1900-01-01 00:00 to 2100-01-01 00:00 on a 0.000277778 h step would be "
-                           "6311433601 slots, 6311433598 of them missing: check the dates and the time step");
+            csv.string() + ": time: 1900-01-01 00:00 to 2100-01-01 00:00 at 0.000277778 h steps is 6.311e+09 time steps, "
+                           "more than the 10000000 a series may have");
+  // Within the bound but nearly all missing: an hourly grid of a year with three records.
+  const auto sparse = test::write_file(dir / "sparse.csv", "time,hs\n2000-01-01 00:00,1\n2000-01-01 01:00,1\n2000-12-31 00:00,1\n");
+  EXPECT_EQ(test::input_error_message([&] { (void)read_csv_series(sparse.string(), csv_options("hs", "", "")); }),
+            sparse.string() + ": time step: 3 records from 2000-01-01 00:00 to 2000-12-31 00:00 on a 1 h step would be "
+                              "8761 slots, 8758 of them missing: check the dates and the time step");
   SeriesReadOptions o;
   o.columns.hs = "WVHT";
   const auto year = test::write_file(dir / "year.txt", "#YY  MM DD hh mm WVHT\n1e20 01 01 00 00 1.0\n");
