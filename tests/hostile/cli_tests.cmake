@@ -12,3 +12,8 @@ foreach(line IN LISTS hostile_lines)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/../shared/data ${HOSTILE_SCRATCH})
   set_tests_properties(hostile.${case_name} PROPERTIES SKIP_RETURN_CODE 77 LABELS hostile)
 endforeach()
+
+# The mechanisms above are the only way in and out (one_way_in_and_out.sh).
+add_test(NAME hostile.files_are_read_and_written_in_one_place
+         COMMAND ${HOSTILE_DIR}/one_way_in_and_out.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(hostile.files_are_read_and_written_in_one_place PROPERTIES LABELS hostile)
