@@ -42,8 +42,6 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
   for (double a : o.amplitude_m)
     if (!(a > 0.0) || !std::isfinite(a))
       throw InputError("--amplitude-m", "", fmt::format("wave amplitudes must be > 0 m, got {}", a));
-  for (double h : o.heading_deg)
-    if (!std::isfinite(h)) throw InputError("--heading-deg", "", "headings must be finite numbers in degrees");
 
   const hydro::VesselModel vessel = hydro::read_vessel(o.vessel);
   const std::string manifest_path = vessel.folder + "/vessel.toml";

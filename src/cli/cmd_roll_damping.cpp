@@ -40,8 +40,6 @@ void run_roll_damping(const RollDampingOptions& o, const workability::Progress& 
     throw InputError("--roll-amplitude-deg", "", fmt::format("must lie in (0, 90) deg, got {}", o.roll_amplitude_deg));
   if ((o.omega_rad_s > 0.0) == (o.period_s > 0.0))
     throw InputError("--omega-rad-s", "", "give exactly one of --omega-rad-s and --period-s, positive");
-  for (const auto& [name, v] : {std::pair{"--omega-rad-s", o.omega_rad_s}, std::pair{"--period-s", o.period_s}})
-    if (!std::isfinite(v)) throw InputError(name, "", fmt::format("must be a finite positive number, got {}", v));
   const double w = o.omega_rad_s > 0.0 ? o.omega_rad_s : 2.0 * std::numbers::pi / o.period_s;
   if (o.roll_amplitude_deg < 0.5 && o.roll_amplitude_deg > 0.0)
     progress.say("roll-damping: note: a roll amplitude below 0.5 deg; degrees are expected, not radians");
