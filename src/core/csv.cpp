@@ -171,7 +171,40 @@ std::string format_number(double value) {
   return fmt::format("{:.10g}", value);
 }
 
-Writer::Writer(std::vector<std::string> header) : columns_(header.size()) {
+namespace {
+
+// With decimals >= 0 fixed decimals, < 0 that many significant digits, none every digit.
+std::string format_with_decimals(double value, std::optional<int> decimals) {
+  if (!decimals) return format_number(value);
+  if (!std::isfinite(value)) throw std::logic_error("a NaN or infinite value was about to be written to a report");
+  std::string s = *decimals < 0 ? fmt::format("{:.{}g}", value, -*decimals) : fmt::format("{:.{}f}", value, *decimals);
+  // -0.0 and its rounded forms ("-0.00") read as zero.
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+}  // namespace
+
+std::optional<int> engineering_decimals(std::string_view c) {
+  auto contains = [&](std::string_view part) { return c.find(part) != std::string_view::npos; };
+  auto ends = [&](std::string_view suffix) { return c.size() >= suffix.size() && c.substr(c.size() - suffix.size()) == suffix; };
+  if (contains("probability") || contains("fraction")) return -6;
+  if (contains("cost")) return 0;
+  if (contains("interruptions")) return 2;
+  if (contains("utilisation")) return 3;
+  if (ends("_pct") || ends("_deg") || ends("_h")) return 1;
+  if (ends("_m") || ends("_s")) return 2;
+  return std::nullopt;
+}
+
+std::string format_number(double value, std::string_view column, Precision precision) {
+  if (precision == Precision::full) return format_number(value);
+  return format_with_decimals(value, engineering_decimals(column));
+}
+
+Writer::Writer(std::vector<std::string> header, Precision precision) : columns_(header.size()) {
+  for (const auto& h : header)
+    decimals_.push_back(precision == Precision::engineering ? engineering_decimals(h) : std::nullopt);
   for (std::size_t i = 0; i < header.size(); ++i) {
     if (i) text_ += ',';
     text_ += header[i];
@@ -179,7 +212,10 @@ Writer::Writer(std::vector<std::string> header) : columns_(header.size()) {
   text_ += '\n';
 }
 
-Writer& Writer::cell(double value) { return cell(std::string_view(format_number(value))); }
+Writer& Writer::cell(double value) {
+  const std::optional<int> d = cells_in_row_ < decimals_.size() ? decimals_[cells_in_row_] : std::nullopt;
+  return cell(std::string_view(format_with_decimals(value, d)));
+}
 
 Writer& Writer::cell(long long value) { return cell(std::string_view(std::to_string(value))); }
 

@@ -67,9 +67,23 @@ enum class Order { any, strictly_ascending };
 
 /// Builds CSV text: header first, then rows. Numbers are written with up to 10 significant
 /// digits; writing a NaN or an infinity throws std::logic_error (none may reach a report).
+/// How numbers are written: every digit (10 significant, for other programs), or rounded to the
+/// engineering precision of their column (docs/formats/study.md, "Precision"), for reading.
+enum class Precision { full, engineering };
+
+/// The engineering precision of a column, from its name's unit suffix: "h" 0.1, "pct" 0.1, "m"
+/// 0.01, "s" 0.01, "deg" 0.1, costs ("cost" in the name) 1, "interruptions" 0.01, "utilisation"
+/// 0.001, probabilities ("probability" or "fraction" in the name) 6 significant digits; other
+/// columns keep every digit. Returns the decimals (>= 0), or -6 for 6 significant digits, or
+/// std::nullopt for every digit.
+[[nodiscard]] std::optional<int> engineering_decimals(std::string_view column);
+
+/// `value` as Writer writes it in `column` with `precision`.
+[[nodiscard]] std::string format_number(double value, std::string_view column, Precision precision);
+
 class Writer {
  public:
-  explicit Writer(std::vector<std::string> header);
+  explicit Writer(std::vector<std::string> header, Precision precision = Precision::full);
   Writer& cell(double value);
   Writer& cell(long long value);
   /// An empty cell when there is no value (a statistic that does not exist), else the value.
@@ -85,6 +99,7 @@ class Writer {
 
  private:
   std::size_t columns_;
+  std::vector<std::optional<int>> decimals_;  ///< per column, with Precision::engineering
   std::size_t cells_in_row_ = 0;
   std::string text_;
 };

@@ -1,7 +1,6 @@
 #include "core/output_folder.hpp"
 
 #include <algorithm>
-
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -14,6 +13,11 @@
 #include "core/error.hpp"
 
 namespace workability {
+
+void OutputFolder::note(std::string line) {
+  if (std::find(notes_.begin(), notes_.end(), line) == notes_.end()) notes_.push_back(std::move(line));
+}
+
 
 const std::string& checked_file_name(const std::string& name, const std::string& file, const std::string& where) {
   const bool allowed = !name.empty() && name.size() <= 64 && name.front() != '.' &&

@@ -26,7 +26,8 @@ class OutputFolder {
   void add(std::string name, std::string content);
   /// Stages a line for OUT/notes.txt: what was normalised, skipped or assumed, so that
   /// nothing is changed silently.
-  void note(std::string line) { notes_.push_back(std::move(line)); }
+  /// Adds a line to notes.txt; a line already noted is not repeated.
+  void note(std::string line);
   [[nodiscard]] const std::vector<std::string>& notes() const { return notes_; }
 
   /// Writes every staged file (notes.txt too when there are notes, and the marker file) and puts

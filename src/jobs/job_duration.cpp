@@ -231,10 +231,30 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
   return out;
 }
 
+DurationDistribution mixture(const std::vector<DurationDistribution>& parts, const std::vector<double>& weight) {
+  if (parts.empty() || parts.size() != weight.size()) throw std::invalid_argument("mixture: one weight per distribution");
+  DurationDistribution out;
+  out.time_step_h = parts.front().time_step_h;
+  out.shortfall_h = parts.front().shortfall_h;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const DurationDistribution& d = parts[i];
+    if (std::abs(d.time_step_h - out.time_step_h) > 1e-12 || std::abs(d.shortfall_h - out.shortfall_h) > 1e-12)
+      throw std::invalid_argument("mixture: distributions on different grids");
+    if (d.pmf.size() > out.pmf.size()) out.pmf.resize(d.pmf.size(), 0.0);
+    for (std::size_t k = 0; k < d.pmf.size(); ++k) out.pmf[k] += weight[i] * d.pmf[k];
+    out.tail_mass += weight[i] * d.tail_mass;
+    out.mean_interruptions += weight[i] * d.mean_interruptions;
+    out.mean_waiting_h += weight[i] * d.mean_waiting_h;
+    out.mean_penalty_h += weight[i] * d.mean_penalty_h;
+  }
+  return out;
+}
+
 namespace {
 
 struct Accumulator {
   detail::DurationCounts counts;
+  std::vector<StepOutcome>* outcomes = nullptr;  // realisation k at [k], when kept
   std::uint64_t elapsed = 0;
   std::uint64_t elapsed_squared = 0;  // overflow checked when accumulating
   void merge(const Accumulator& o) {
@@ -255,6 +275,11 @@ void record(Accumulator& acc, std::uint64_t elapsed, std::uint64_t waiting, std:
   if (elapsed > (1ULL << 31) || acc.elapsed_squared > UINT64_MAX - elapsed * elapsed)
     throw std::overflow_error("too many or too long realisations for the integer statistics");
   acc.elapsed_squared += elapsed * elapsed;
+  if (acc.outcomes) {
+    if (elapsed > UINT32_MAX) throw std::overflow_error("a realisation too long to keep its outcome");
+    (*acc.outcomes)[k] = StepOutcome{static_cast<std::uint32_t>(elapsed), static_cast<std::uint32_t>(waiting),
+                                     static_cast<std::uint32_t>(penalty), static_cast<std::uint32_t>(interruptions)};
+  }
 }
 
 // Seasonal processes: one transition drawn per step, with the matrix of that step.
@@ -385,6 +410,9 @@ SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& p
   const std::size_t blocks = (options.realisations + block - 1) / block;
   const int threads = thread_count(options.threads, blocks);
   std::vector<Accumulator> partial(blocks);
+  std::vector<StepOutcome> outcomes(options.keep_outcomes ? options.realisations : 0);
+  if (options.keep_outcomes)
+    for (auto& p : partial) p.outcomes = &outcomes;
   parallel_for(blocks, threads, [&](std::size_t b) {
     const std::size_t first = b * block, last = std::min(first + block, options.realisations);
     if (seasonal)
@@ -411,6 +439,7 @@ SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& p
     r.std_h = std::sqrt(var_steps) * dt;
   }
   r.standard_error_h = r.std_h / std::sqrt(n);
+  r.outcomes = std::move(outcomes);
   return r;
 }
 

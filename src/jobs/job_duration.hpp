@@ -36,6 +36,11 @@ struct DurationDistribution {
 /// Smallest grid time t with P(D <= t) >= p, 0 < p < 1 (docs/formats/jobs.md, "Outputs").
 [[nodiscard]] double quantile_h(const DurationDistribution& d, double p);
 
+/// The mixture sum_i weight_i d_i (weights >= 0 summing to one) of distributions on one grid
+/// (the same time step and shortfall): the job's duration when one of several cases (e.g. a
+/// heading) is drawn at the start and kept. The expectations mix with the same weights.
+[[nodiscard]] DurationDistribution mixture(const std::vector<DurationDistribution>& parts, const std::vector<double>& weight);
+
 struct ExactOptions {
   /// Stops when the probability of an unfinished job falls below this (that mass is reported
   /// as tail_mass).
@@ -54,6 +59,14 @@ struct SimulationOptions {
   std::size_t realisations = 100'000;  ///< > 0
   int threads = 0;                     ///< 0: all cores; results do not depend on it
   std::size_t max_steps = 10'000'000;  ///< per realisation; reaching it is an error
+  /// Keep every realisation's outcome (SimulationResult::outcomes), for quantities that are not
+  /// a function of the duration alone, such as a cost with a standby rate (jobs/job_cost.hpp).
+  bool keep_outcomes = false;
+};
+
+/// One simulated realisation in whole steps of the climate (elapsed = work + waiting + penalty).
+struct StepOutcome {
+  std::uint32_t elapsed = 0, waiting = 0, penalty = 0, interruptions = 0;
 };
 
 struct SimulationResult {
@@ -63,6 +76,9 @@ struct SimulationResult {
   double std_h = 0.0;                  ///< with N / (N - 1)
   double standard_error_h = 0.0;       ///< std_h / sqrt(N)
   int threads_used = 0;
+  /// With SimulationOptions::keep_outcomes: realisation k's outcome at index k (so the same
+  /// for any number of threads); empty otherwise.
+  std::vector<StepOutcome> outcomes;
 };
 
 [[nodiscard]] SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& process,

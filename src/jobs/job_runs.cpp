@@ -66,7 +66,27 @@ JobRun run_of(unsigned month, JobMethod method, DurationDistribution d, double m
   return r;
 }
 
+Eigen::VectorXd start_probability_for(const JobWeather& weather, unsigned month, std::size_t start_state) {
+  Eigen::VectorXd start = month == 0 ? climate::stationary_distribution(weather.chain.transition)
+                                     : month_start_probability(*weather.monthly, month);
+  if (start_state != 0) {
+    start.setZero();
+    start(static_cast<Eigen::Index>(start_state - 1)) = 1.0;
+  }
+  return start;
+}
+
+climate::SeaStateProcess process_for(const JobWeather& weather, unsigned month) {
+  return month == 0 ? climate::stationary_process(weather.chain) : climate::monthly_process(*weather.monthly, month);
+}
+
 }  // namespace
+
+SimulationResult simulate_on_weather(const JobModel& job, const JobWeather& weather, unsigned month,
+                                     const SimulationOptions& options) {
+  if (month != 0 && !weather.monthly) throw std::logic_error("simulate_on_weather: a start month without monthly chains");
+  return simulate(job, process_for(weather, month), start_probability_for(weather, month, 0), options);
+}
 
 JobModel job_on_weather(JobModel job, const JobWeather& weather, const std::string& field) {
   job.stop_workable = weather.stop_workable;
@@ -104,18 +124,7 @@ std::vector<JobRun> run_job(const JobModel& model, const JobWeather& weather, co
     throw InputError("--start-state", "", "a replay starts in the observed states; drop --start-state");
 
   const std::vector<unsigned> months = seasonal ? request.start_months : std::vector<unsigned>{0};
-  auto start_for = [&](unsigned month) {
-    Eigen::VectorXd start = month == 0 ? climate::stationary_distribution(weather.chain.transition)
-                                       : month_start_probability(*weather.monthly, month);
-    if (request.start_state != 0) {
-      start.setZero();
-      start(static_cast<Eigen::Index>(request.start_state - 1)) = 1.0;
-    }
-    return start;
-  };
-  auto process_for = [&](unsigned month) {
-    return month == 0 ? climate::stationary_process(weather.chain) : climate::monthly_process(*weather.monthly, month);
-  };
+  auto start_for = [&](unsigned month) { return start_probability_for(weather, month, request.start_state); };
   auto label = [](unsigned m) { return m == 0 ? std::string("all") : std::to_string(m); };
 
   std::vector<JobRun> runs;
@@ -124,7 +133,7 @@ std::vector<JobRun> run_job(const JobModel& model, const JobWeather& weather, co
       progress.say(fmt::format("jobs: exact distribution, {} start month(s) ...", months.size()));
       std::vector<JobRun> part(months.size());
       parallel_for(months.size(), request.threads, [&](std::size_t i) {
-        DurationDistribution d = exact_distribution(job, process_for(months[i]), start_for(months[i]));
+        DurationDistribution d = exact_distribution(job, process_for(weather, months[i]), start_for(months[i]));
         const double mean = mean_h(d), spread = std_h(d), tail = d.tail_mass;
         part[i] = run_of(months[i], JobMethod::exact, std::move(d), mean, spread);
         part[i].unresolved_tail = tail;
@@ -133,7 +142,7 @@ std::vector<JobRun> run_job(const JobModel& model, const JobWeather& weather, co
     } else if (method == JobMethod::monte_carlo) {
       for (const unsigned m : months) {
         progress.say(fmt::format("jobs: Monte Carlo, {} realisations, start month {} ...", request.simulation.realisations, label(m)));
-        const SimulationResult s = simulate(job, process_for(m), start_for(m), request.simulation);
+        const SimulationResult s = simulate(job, process_for(weather, m), start_for(m), request.simulation);
         JobRun r = run_of(m, JobMethod::monte_carlo, s.distribution, s.mean_h, s.std_h);
         r.standard_error_h = s.standard_error_h;
         r.realisations = s.realisations;

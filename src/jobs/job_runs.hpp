@@ -54,6 +54,12 @@ struct JobRun {
 /// InputError naming `field` (the option or study field of the job) on the first problem.
 [[nodiscard]] JobModel job_on_weather(JobModel job, const JobWeather& weather, const std::string& field);
 
+/// Monte Carlo realisations of `job` (its workable states set, e.g. by job_on_weather) on the
+/// weather's chain, or for month 1..12 on its monthly chains from the 1st of that month, the
+/// start state drawn as in run_job.
+[[nodiscard]] SimulationResult simulate_on_weather(const JobModel& job, const JobWeather& weather, unsigned month,
+                                                   const SimulationOptions& options);
+
 /// `job`'s work and penalty with the weather's workable states. Runs ordered by start month,
 /// then by method as asked. Throws InputError when the request needs what the weather lacks
 /// (monthly chains for start months, a history for replay).

@@ -32,7 +32,8 @@ JobSummaryRow summarise(const jobs::JobRun& run) {
   return r;
 }
 
-void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, const std::string& prefix) {
+void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, const std::string& prefix,
+                    csv::Precision precision) {
   if (runs.empty()) return;
   bool plain = true;
   for (const auto& r : runs) plain = plain && r.start_month == 0 && r.method != jobs::JobMethod::replay;
@@ -41,8 +42,8 @@ void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, co
                                          "unresolved_tail_probability"};
   std::vector<std::string> header = columns;
   if (!plain) header.insert(header.begin(), "start_month");
-  csv::Writer w(header);
-  csv::Writer cdf({"start_month", "method", "duration_h", "probability_not_exceeded"});
+  csv::Writer w(header, precision);
+  csv::Writer cdf({"start_month", "method", "duration_h", "probability_not_exceeded"}, precision);
   auto month = [](unsigned m) { return m == 0 ? std::string("all") : std::to_string(m); };
   for (const auto& run : runs) {
     const JobSummaryRow r = summarise(run);
@@ -56,11 +57,11 @@ void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, co
     }
   }
   out.add(prefix + "job_duration_summary.csv", w.text());
-  out.add(prefix + "job_duration_cdf.csv", cdf_csv(runs.front().distribution));
+  out.add(prefix + "job_duration_cdf.csv", cdf_csv(runs.front().distribution, precision));
   if (plain) {
     for (std::size_t i = 1; i < runs.size(); ++i)
       out.add(prefix + "job_duration_cdf_" + (runs[i].method == jobs::JobMethod::monte_carlo ? "monte_carlo" : "exact") + ".csv",
-              cdf_csv(runs[i].distribution));
+              cdf_csv(runs[i].distribution, precision));
   } else {
     out.add(prefix + "job_duration_cdf_by_start_month.csv", cdf.text());
   }
@@ -112,8 +113,8 @@ std::vector<std::pair<double, double>> cdf_points(const jobs::DurationDistributi
   return points;
 }
 
-std::string cdf_csv(const jobs::DurationDistribution& d) {
-  csv::Writer w({"duration_h", "probability_not_exceeded"});
+std::string cdf_csv(const jobs::DurationDistribution& d, csv::Precision precision) {
+  csv::Writer w({"duration_h", "probability_not_exceeded"}, precision);
   for (const auto& [duration, probability] : cdf_points(d)) {
     w.cell(duration).cell(probability);
     w.end_row();

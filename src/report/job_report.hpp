@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/csv.hpp"
 #include "core/output_folder.hpp"
 #include "jobs/job_duration.hpp"
 #include "jobs/job_runs.hpp"
@@ -29,7 +30,8 @@ struct JobSummaryRow {
 /// the plain layout of JobReport. Otherwise job_duration_summary.csv with a leading
 /// start_month column, one row per run, job_duration_cdf.csv with the first run's CDF and
 /// job_duration_cdf_by_start_month.csv with every run's (docs/formats/jobs.md).
-void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, const std::string& prefix);
+void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, const std::string& prefix,
+                    csv::Precision precision = csv::Precision::full);
 /// The notes.txt lines that say what the job tables of these runs mean (once per output).
 void note_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out);
 
@@ -52,6 +54,6 @@ class JobReport {
 /// up to P = 1 - 1e-9.
 [[nodiscard]] std::vector<std::pair<double, double>> cdf_points(const jobs::DurationDistribution& d);
 /// CSV text of a CDF: duration_h, probability_not_exceeded, up to P = 1 - 1e-9.
-[[nodiscard]] std::string cdf_csv(const jobs::DurationDistribution& d);
+[[nodiscard]] std::string cdf_csv(const jobs::DurationDistribution& d, csv::Precision precision = csv::Precision::full);
 
 }  // namespace workability::report

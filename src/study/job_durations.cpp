@@ -46,10 +46,36 @@ std::vector<double> job_limit_periods(const JobClimate& jc) {
   return p;
 }
 
-std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc, const operability::LimitTable& table,
-                                      const std::string& study_file, int threads) {
-  const climate::Climate& c = jc.climate;
-  const std::string source = c.folder + "/climate.toml";
+namespace {
+
+// The cost of each run (docs/method.md, "Job cost"): mapped from the durations when the cost
+// follows them, otherwise from Monte Carlo realisations on the same weather (start month and
+// seed as the study's), with the mean from the run's own expectations.
+std::vector<jobs::CostDistribution> run_costs(const jobs::CostRates& rates, const jobs::JobModel& job,
+                                              const jobs::JobWeather& weather, const std::vector<jobs::JobRun>& runs,
+                                              const JobSpec& spec) {
+  std::vector<jobs::CostDistribution> out;
+  for (const auto& run : runs) {
+    if (jobs::cost_follows_duration(rates, job)) {
+      out.push_back(jobs::cost_from_durations(rates, job, run.distribution));
+      continue;
+    }
+    jobs::SimulationOptions o;
+    o.realisations = spec.realisations;
+    o.seed = spec.seed;
+    o.threads = 1;  // the headings already run in parallel
+    o.keep_outcomes = true;
+    const jobs::SimulationResult sim = jobs::simulate_on_weather(job, weather, run.start_month, o);
+    jobs::CostDistribution c = jobs::cost_from_outcomes(rates, job, sim.outcomes, weather.chain.time_step_h);
+    c.mean = jobs::mean_cost(rates, job, run.distribution);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+HeadingJob run_on_weather(HeadingJob hj, const JobSpec& spec, const JobClimate& jc, const std::string& study_file,
+                          const std::optional<jobs::CostRates>& cost) {
+  const std::string source = jc.climate.folder + "/climate.toml";
   jobs::JobRequest request;
   request.methods = spec.methods;
   request.start_months = spec.start_months;
@@ -57,7 +83,23 @@ std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc,
   request.simulation.seed = spec.seed;
   request.simulation.threads = 1;  // the headings already run in parallel
   request.threads = 1;
-  const Progress quiet{true};
+  const bool replay = std::find(spec.methods.begin(), spec.methods.end(), jobs::JobMethod::replay) != spec.methods.end();
+  if (replay && !hj.weather.history)
+    throw InputError(source, "field series", "replay in a study needs a series climate ([series], written by climate-from-series)");
+  const jobs::JobModel job = jobs::job_on_weather(spec.model, hj.weather, study_file + ": field job.penalty");
+  hj.runs = jobs::run_job(job, hj.weather, request, Progress{true}, source);
+  if (cost) hj.costs = run_costs(*cost, job, hj.weather, hj.runs, spec);
+  hj.weather.history.reset();
+  return hj;
+}
+
+}  // namespace
+
+std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc, const operability::LimitTable& table,
+                                      const std::string& study_file, const std::optional<jobs::CostRates>& cost,
+                                      int threads) {
+  const climate::Climate& c = jc.climate;
+  const std::string source = c.folder + "/climate.toml";
   std::vector<HeadingJob> out(table.heading_rad.size());
   parallel_for(out.size(), threads, [&](std::size_t ih) {
     HeadingJob hj;
@@ -76,14 +118,52 @@ std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc,
       const std::size_t n = c.states.size();
       hj.weather = jobs::weather_on_states(c, n, n, false);
     }
-    bool replay = std::find(spec.methods.begin(), spec.methods.end(), jobs::JobMethod::replay) != spec.methods.end();
-    if (replay && !hj.weather.history)
-      throw InputError(source, "field series", "replay in a study needs a series climate ([series], written by climate-from-series)");
-    const jobs::JobModel job = jobs::job_on_weather(spec.model, hj.weather, study_file + ": field job.penalty");
-    hj.runs = jobs::run_job(job, hj.weather, request, quiet, source);
-    hj.weather.history.reset();
-    out[ih] = std::move(hj);
+    out[ih] = run_on_weather(std::move(hj), spec, jc, study_file, cost);
   });
+  return out;
+}
+
+HeadingJob job_on_step_limits(const JobSpec& spec, const JobClimate& jc, const operability::StepLimits& limits,
+                              const operability::JobLimit& reference, const std::string& study_file,
+                              const std::optional<jobs::CostRates>& cost) {
+  if (!jc.series) throw std::logic_error("job_on_step_limits: the climate has no series");
+  HeadingJob hj;
+  hj.heading_rad = std::numeric_limits<double>::quiet_NaN();
+  hj.limit = reference;
+  jobs::SeriesWeatherOptions o;
+  o.monthly = !spec.start_months.empty();
+  o.source = jc.climate.series_file;
+  hj.weather = jobs::weather_from_series(*jc.series, limits.stop_hs_m, limits.resume_hs_m, o);
+  return run_on_weather(std::move(hj), spec, jc, study_file, cost);
+}
+
+HeadingJob job_over_headings(const std::vector<HeadingJob>& headings, const std::vector<double>& weight) {
+  if (headings.empty() || headings.size() != weight.size()) throw std::invalid_argument("job_over_headings: one weight per heading");
+  HeadingJob out;
+  out.heading_rad = std::numeric_limits<double>::quiet_NaN();
+  out.weather.workable_fraction = 0.0;
+  for (std::size_t ih = 0; ih < headings.size(); ++ih) out.weather.workable_fraction += weight[ih] * headings[ih].weather.workable_fraction;
+  const auto& first = headings.front();
+  for (std::size_t r = 0; r < first.runs.size(); ++r) {
+    std::vector<jobs::DurationDistribution> parts;
+    std::vector<jobs::CostDistribution> costs;
+    jobs::JobRun run = first.runs[r];
+    run.mean_h = run.std_h = run.standard_error_h = run.unresolved_tail = 0.0;
+    run.realisations = 0;
+    for (std::size_t ih = 0; ih < headings.size(); ++ih) {
+      const jobs::JobRun& x = headings[ih].runs.at(r);
+      if (x.start_month != run.start_month || x.method != run.method) throw std::logic_error("job_over_headings: runs differ");
+      parts.push_back(x.distribution);
+      run.mean_h += weight[ih] * x.mean_h;
+      run.unresolved_tail += weight[ih] * x.unresolved_tail;
+      run.realisations += x.realisations;
+      if (!headings[ih].costs.empty()) costs.push_back(headings[ih].costs.at(r));
+    }
+    run.distribution = jobs::mixture(parts, weight);
+    run.std_h = jobs::std_h(run.distribution);
+    out.runs.push_back(std::move(run));
+    if (costs.size() == headings.size()) out.costs.push_back(jobs::mixture(costs, weight));
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 
 #include "climate/climate.hpp"
 #include "climate/series/time_series.hpp"
+#include "jobs/job_cost.hpp"
 #include "jobs/job_runs.hpp"
 #include "jobs/job_weather.hpp"
 #include "study/study_spec.hpp"
@@ -27,6 +28,8 @@ struct HeadingJob {
   bool unlimited = false;             ///< no criterion limits the job: every state is workable
   jobs::JobWeather weather;           ///< without its history (kept small)
   std::vector<jobs::JobRun> runs;     ///< by start month, then method
+  /// With costs: runs[i]'s cost distribution (docs/method.md, "Job cost").
+  std::vector<jobs::CostDistribution> costs;
 };
 
 /// The job climate as the study uses it: the climate, and its series when it has one.
@@ -43,10 +46,21 @@ struct JobClimate {
 [[nodiscard]] std::vector<double> job_limit_periods(const JobClimate& climate);
 
 /// One HeadingJob per heading of `table` (evaluated at job_limit_periods), in parallel over
-/// the headings (`threads`, 0: all cores; results do not depend on it).
-/// `study_file` names the study in messages about its [job] fields.
+/// the headings (`threads`, 0: all cores; results do not depend on it), with the cost of each
+/// run when `cost` is given. `study_file` names the study in messages about its [job] fields.
 [[nodiscard]] std::vector<HeadingJob> job_durations(const JobSpec& job, const JobClimate& climate,
                                                     const operability::LimitTable& table, const std::string& study_file,
-                                                    int threads = 0);
+                                                    const std::optional<jobs::CostRates>& cost = {}, int threads = 0);
+
+/// The job with a limit per step of the climate's series (e.g. the geographic heading policy):
+/// heading_rad NaN; limit is the reference limit `reference` on the Tz(Hs) relation.
+[[nodiscard]] HeadingJob job_on_step_limits(const JobSpec& job, const JobClimate& climate,
+                                            const operability::StepLimits& limits, const operability::JobLimit& reference,
+                                            const std::string& study_file, const std::optional<jobs::CostRates>& cost = {});
+
+/// The job when the heading is drawn at the start from `weight` (summing to one) and kept:
+/// each run the mixture of the headings' runs of the same start month and method, each cost
+/// the mixture of their costs. heading_rad NaN; no limit of its own (unlimited = false).
+[[nodiscard]] HeadingJob job_over_headings(const std::vector<HeadingJob>& headings, const std::vector<double>& weight);
 
 }  // namespace workability::study

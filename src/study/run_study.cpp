@@ -9,6 +9,7 @@
 #include "core/degrees.hpp"
 #include "core/error.hpp"
 #include "study/vessel_responses.hpp"
+#include "workability/heading_policy.hpp"
 #include "workability/io/criteria_reader.hpp"
 #include "workability/scatter_workability.hpp"
 
@@ -22,6 +23,55 @@ void note_energy_outside(const operability::LimitTable& t, const std::string& ve
     if (t.energy_outside_raos[ip] > 0.01)
       notes.push_back(fmt::format("{}: at period {} s, {:.1f} % of the wave energy lies outside the RAO frequencies "
                                   "and is not counted in the responses", vessel, t.period_s[ip], 100.0 * t.energy_outside_raos[ip]));
+}
+
+// The policy's scatter workability and which heading governed it.
+void policy_on_scatter(const VesselSpec& vs, const StudySpec& spec, const climate::ScatterDiagram& scatter, VesselResult& vr) {
+  PolicyResult& p = vr.policy;
+  const operability::LimitTable& t = *vr.scatter_limits;
+  if (p.policy == operability::HeadingPolicy::fixed) {
+    p.workability = vr.weighted_workability.back();
+    for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih) p.share_heading_deg.push_back(to_degrees(spec.heading_rad[ih]));
+    p.share = spec.heading_weight;
+  } else if (p.policy == operability::HeadingPolicy::best) {
+    const auto best = operability::best_heading_limits(t);
+    p.workability = operability::scatter_workability(best.table, scatter, t.criteria.size()).front();
+    for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih) p.share_heading_deg.push_back(to_degrees(spec.heading_rad[ih]));
+    p.share = operability::best_heading_shares(best, spec.heading_rad.size(), scatter);
+  } else {
+    vr.notes.push_back(vs.name + ": heading policy geographic: the scatter diagram has no wave directions, so no "
+                       "workability_pct is given for the policy; job_workable_pct is the series' workable time");
+  }
+}
+
+// The geographic policy's job: the limits at 0..180 deg (every relative heading can occur)
+// followed along the series' wave directions.
+HeadingJob geographic_job(const VesselSpec& vs, const StudySpec& spec, const JobClimate& jc, const VesselResponses& responses,
+                          const operability::CriteriaSet& set, VesselResult& vr) {
+  if (!jc.series || jc.series->direction_deg.empty())
+    throw InputError(spec.file, "vessel " + vs.name + ", field heading_policy",
+                     "geographic follows the wave direction step by step: climate " + jc.climate.name +
+                         " has no series with wave directions (write it with climate-from-series --direction-column)");
+  const auto table = operability::limiting_hs(responses.raos, set, default_headings(), job_limit_periods(jc), spec.limits,
+                                              responses.models, responses.sea_state_raos);
+  const auto geo = operability::geographic_step_limits(table, *jc.series, *vs.vessel_heading_deg_true,
+                                                       jc.climate.folder + "/climate.toml");
+  PolicyResult& p = vr.policy;
+  p.share_heading_deg = {0.0, 45.0, 90.0, 135.0, 180.0};
+  p.share.assign(p.share_heading_deg.size(), 0.0);
+  double counted = 0.0;
+  for (std::size_t t = 0; t < geo.relative_heading_rad.size(); ++t) {
+    const double b = geo.relative_heading_rad[t];
+    if (std::isnan(b) || std::isnan(geo.limits.stop_hs_m[t])) continue;
+    p.share[static_cast<std::size_t>(std::lround(to_degrees(b) / 45.0))] += 1.0;
+    counted += 1.0;
+  }
+  if (counted > 0.0)
+    for (double& x : p.share) x /= counted;
+  vr.notes.push_back(fmt::format("{}: heading policy geographic: vessel heading {:g} deg true; each step's relative heading "
+                                 "from its wave direction (coming from, deg true), folded to 0..180 deg; limits linear "
+                                 "between the headings 0, 15, ..., 180 deg", vs.name, *vs.vessel_heading_deg_true));
+  return job_on_step_limits(spec.job, jc, geo.limits, operability::JobLimit{}, spec.file, vs.cost);
 }
 
 }  // namespace
@@ -44,14 +94,19 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
                                          result.scatter_climate->name, result.job_climate->climate.name));
   }
   const operability::CriteriaSet base_criteria = operability::read_criteria(spec.criteria_file);
+  result.criteria = base_criteria;
   const bool spread = spec.limits.spreading.kind != waves::SpreadingKind::long_crested;
 
   for (const auto& vs : spec.vessels) {
     const auto t0 = std::chrono::steady_clock::now();
     progress.say(fmt::format("study: {}: responses ...", vs.name));
-    VesselResponses responses = vessel_responses(vs, spec.heading_rad, spread);
+    const bool geographic = vs.heading_policy == operability::HeadingPolicy::geographic;
+    VesselResponses responses = vessel_responses(vs, spec.heading_rad, spread || geographic);
     VesselResult vr;
     vr.name = vs.name;
+    vr.cost = vs.cost;
+    vr.policy.policy = vs.heading_policy;
+    vr.policy.vessel_heading_deg_true = vs.vessel_heading_deg_true;
     vr.notes = responses.notes;
     operability::CriteriaSet set = base_criteria;
     operability::resolve_points(set, responses.points);
@@ -68,13 +123,30 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
         for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih) w += spec.heading_weight[ih] * vr.workability.back()[ih];
         vr.weighted_workability.push_back(w);
       }
+      policy_on_scatter(vs, spec, scatter, vr);
     }
     if (result.job_climate) {
       progress.say(fmt::format("study: {}: job durations ...", vs.name));
       const JobClimate& jc = *result.job_climate;
       vr.job_limits = operability::limiting_hs(responses.raos, set, spec.heading_rad, job_limit_periods(jc), spec.limits,
                                                responses.models, responses.sea_state_raos);
-      vr.jobs = job_durations(spec.job, jc, *vr.job_limits, spec.file);
+      vr.jobs = job_durations(spec.job, jc, *vr.job_limits, spec.file, vs.cost);
+      switch (vs.heading_policy) {
+        case operability::HeadingPolicy::fixed:
+          vr.policy.job = vr.jobs.size() == 1 ? vr.jobs.front() : job_over_headings(vr.jobs, spec.heading_weight);
+          break;
+        case operability::HeadingPolicy::best: {
+          const auto best = operability::best_heading_limits(*vr.job_limits);
+          vr.policy.job = job_durations(spec.job, jc, best.table, spec.file, vs.cost).front();
+          break;
+        }
+        case operability::HeadingPolicy::geographic:
+          vr.policy.job = geographic_job(vs, spec, jc, responses, set, vr);
+          break;
+      }
+      if (vs.heading_policy != operability::HeadingPolicy::fixed)
+        for (const auto& n : vr.policy.job->weather.notes)
+          vr.notes.push_back(fmt::format("{}: heading policy {}: {}", vs.name, operability::to_string(vs.heading_policy), n));
       for (const auto& hj : vr.jobs) {
         for (const auto& n : hj.weather.notes) vr.notes.push_back(fmt::format("{}: heading {:g} deg: {}", vs.name, to_degrees(hj.heading_rad), n));
         if (hj.unlimited)

@@ -13,9 +13,24 @@
 #include "jobs/job_duration.hpp"
 #include "study/job_durations.hpp"
 #include "study/study_spec.hpp"
+#include "workability/criteria.hpp"
+#include "workability/heading_policy.hpp"
 #include "workability/limiting_hs.hpp"
 
 namespace workability::study {
+
+/// The vessel's job under its heading policy (workability/heading_policy.hpp): the one row per
+/// vessel that the ranking and the report compare.
+struct PolicyResult {
+  operability::HeadingPolicy policy = operability::HeadingPolicy::fixed;
+  std::optional<double> vessel_heading_deg_true;  ///< geographic only
+  std::optional<double> workability;              ///< on the scatter diagram [-]; none for geographic
+  /// Which relative heading governed how often [-]: fixed, the heading weights; best, the share
+  /// of the scatter's workable probability each heading gives; geographic, the share of the
+  /// series' steps in each 45 deg sector around share_heading_deg.
+  std::vector<double> share_heading_deg, share;
+  std::optional<HeadingJob> job;
+};
 
 struct VesselResult {
   std::string name;
@@ -26,11 +41,14 @@ struct VesselResult {
   /// periods: job_limit_periods of the job climate (the states' Tz and between; a series' Tz range)
   std::optional<operability::LimitTable> job_limits;
   std::vector<HeadingJob> jobs;
+  PolicyResult policy;
+  std::optional<jobs::CostRates> cost;
   std::vector<std::string> notes;
 };
 
 struct StudyResult {
   StudySpec spec;
+  operability::CriteriaSet criteria;  ///< as read (points unresolved)
   std::optional<climate::Climate> scatter_climate;
   std::optional<JobClimate> job_climate;
   std::vector<VesselResult> vessels;

@@ -12,9 +12,65 @@
 
 namespace workability::study {
 
+const char* to_string(RankBy r) {
+  switch (r) {
+    case RankBy::mean_duration: return "mean-duration";
+    case RankBy::p90_duration: return "p90-duration";
+    case RankBy::mean_cost: return "mean-cost";
+    case RankBy::p90_cost: return "p90-cost";
+  }
+  return "?";
+}
+
+bool ranks_by_cost(RankBy r) { return r == RankBy::mean_cost || r == RankBy::p90_cost; }
+
+namespace {
+
+RankBy parse_rank_by(const std::string& text, const std::string& file) {
+  for (RankBy r : {RankBy::mean_duration, RankBy::p90_duration, RankBy::mean_cost, RankBy::p90_cost})
+    if (text == to_string(r)) return r;
+  throw InputError(file, "field rank_by", "expected mean-duration, p90-duration, mean-cost or p90-cost, got '" + text + "'");
+}
+
+// [vessel.cost] (docs/formats/study.md, "Costs").
+jobs::CostRates read_cost(const TomlTable& c, const std::string& path) {
+  c.check_keys({"day_rate", "mobilisation", "demobilisation", "standby_rate", "cost_per_interruption"});
+  jobs::CostRates r;
+  r.day_rate = c.number("day_rate");
+  r.mobilisation = c.optional_number("mobilisation").value_or(0.0);
+  r.demobilisation = c.optional_number("demobilisation").value_or(0.0);
+  r.standby_rate = c.optional_number("standby_rate");
+  r.per_interruption = c.optional_number("cost_per_interruption").value_or(0.0);
+  const auto errors = jobs::validate(r);
+  if (!errors.empty()) {
+    const std::string& e = errors.front();
+    const std::string key = e.substr(0, e.find(' '));
+    throw InputError(path, "field " + c.field(key), e);
+  }
+  return r;
+}
+
+// heading_policy and vessel_heading_deg of the study or of one vessel.
+void read_heading_policy(const TomlTable& t, const std::string& path, operability::HeadingPolicy& policy,
+                         std::optional<double>& vessel_heading) {
+  if (auto p = t.optional_string("heading_policy"))
+    policy = operability::parse_heading_policy(*p, path, "field " + t.field("heading_policy"));
+  if (auto h = t.optional_number("vessel_heading_deg")) {
+    if (*h < 0.0 || *h >= 360.0)
+      throw InputError(path, "field " + t.field("vessel_heading_deg"), fmt::format("{:g} deg outside 0..360 (compass, deg true)", *h));
+    vessel_heading = *h;
+  }
+  if (policy == operability::HeadingPolicy::geographic && !vessel_heading)
+    throw InputError(path, "field " + t.field("vessel_heading_deg"),
+                     "heading_policy = \"geographic\" needs the vessel's heading over ground, vessel_heading_deg [deg true]");
+}
+
+}  // namespace
+
 StudySpec read_study(const std::string& path) {
   const auto t = TomlTable::read_file(path);
-  t.check_keys({"name", "description", "criteria", "headings_deg", "heading_weights", "spectrum", "vessel", "scatter", "job"});
+  t.check_keys({"name", "description", "criteria", "headings_deg", "heading_weights", "heading_policy", "vessel_heading_deg",
+                "rank_by", "currency", "spectrum", "vessel", "scatter", "job"});
   StudySpec s;
   s.file = path;
   s.name = checked_file_name(t.string("name"), path, "field name");
@@ -56,9 +112,22 @@ StudySpec read_study(const std::string& path) {
     if (auto e = sp->optional_number("spreading_exponent")) s.limits.spreading.exponent = *e;
   }
   throw_if_invalid(operability::validate(s.limits), path, "spectrum");
+  operability::HeadingPolicy study_policy = operability::HeadingPolicy::fixed;
+  std::optional<double> study_vessel_heading;
+  read_heading_policy(t, path, study_policy, study_vessel_heading);
+  if (auto c = t.optional_string("currency")) {
+    if (c->empty() || c->size() > 8 || c->find_first_of(",\"<>&\n\r") != std::string::npos)
+      throw InputError(path, "field currency", "expected a short label such as EUR or USD (1..8 characters, no , \" < > &)");
+    s.currency = *c;
+  }
   for (const auto& v : t.tables("vessel")) {
-    v.check_keys({"name", "folder", "raos", "wamit", "capytaine", "points_from", "hydrodynamics"});
+    v.check_keys({"name", "folder", "raos", "wamit", "capytaine", "points_from", "hydrodynamics", "heading_policy",
+                  "vessel_heading_deg", "cost"});
     VesselSpec vs;
+    vs.heading_policy = study_policy;
+    vs.vessel_heading_deg_true = study_vessel_heading;
+    read_heading_policy(v, path, vs.heading_policy, vs.vessel_heading_deg_true);
+    if (auto c = v.optional_table("cost")) vs.cost = read_cost(*c, path);
     vs.name = checked_file_name(v.string("name"), path, "field " + v.field("name"));
     for (const auto& other : s.vessels)
       if (other.name == vs.name)
@@ -110,6 +179,22 @@ StudySpec read_study(const std::string& path) {
       s.job.realisations = static_cast<std::size_t>(*r);
     }
     if (auto seed = j->optional_integer("seed")) s.job.seed = static_cast<std::uint64_t>(*seed);
+  }
+  bool all_costs = true;
+  for (const auto& v : s.vessels) all_costs = all_costs && v.cost.has_value();
+  s.rank_by = all_costs && !s.job_climate.empty() ? RankBy::p90_cost : RankBy::p90_duration;
+  if (auto r = t.optional_string("rank_by")) {
+    s.rank_by = parse_rank_by(*r, path);
+    if (ranks_by_cost(s.rank_by) && !all_costs)
+      throw InputError(path, "field rank_by", "ranking by cost needs a [vessel.cost] table for every vessel");
+    if (s.job_climate.empty()) throw InputError(path, "field rank_by", "a ranking by the job needs [job]");
+  }
+  for (const auto& v : s.vessels) {
+    if (v.cost && s.job_climate.empty())
+      throw InputError(path, "vessel " + v.name + ", field cost", "a job cost needs [job] (the cost follows the job's duration)");
+    if (v.heading_policy == operability::HeadingPolicy::geographic && s.job_climate.empty())
+      throw InputError(path, "vessel " + v.name + ", field heading_policy",
+                       "geographic follows the job climate's wave directions: it needs [job] with a series climate");
   }
   if (s.scatter_climate.empty() && s.job_climate.empty())
     throw InputError(path, "", "a study needs [scatter] (workability) and/or [job] (durations)");

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "hydro/vessel.hpp"
+#include "jobs/job_cost.hpp"
 #include "jobs/job_model.hpp"
 #include "jobs/job_runs.hpp"
+#include "workability/heading_policy.hpp"
 #include "workability/limiting_hs.hpp"
 
 namespace workability::study {
@@ -30,7 +32,19 @@ struct VesselSpec {
   std::string points_from;   ///< optional vessel folder giving named points for RAO/WAMIT sources
   /// Vessel folders: overrides the folder's [hydrodynamics] method (study key `hydrodynamics`).
   std::optional<hydro::HydrodynamicMethod> hydrodynamics;
+  /// How the heading is chosen during the job (study key heading_policy, or the vessel's own).
+  operability::HeadingPolicy heading_policy = operability::HeadingPolicy::fixed;
+  /// For the geographic policy: the vessel's heading over ground [deg true, clockwise from north].
+  std::optional<double> vessel_heading_deg_true;
+  /// [vessel.cost]: the job's cost (docs/formats/study.md, "Costs"); empty: no cost columns.
+  std::optional<jobs::CostRates> cost;
 };
+
+/// What the study ranks its vessels by (study key rank_by): the mean or P90 of the job's
+/// duration or cost under each vessel's heading policy.
+enum class RankBy { mean_duration, p90_duration, mean_cost, p90_cost };
+[[nodiscard]] const char* to_string(RankBy r);
+[[nodiscard]] bool ranks_by_cost(RankBy r);
 
 /// The study's job (docs/formats/study.md, "[job]"), parsed and checked when the study is read.
 struct JobSpec {
@@ -54,6 +68,8 @@ struct StudySpec {
   std::string job_climate;            ///< climate folder with a chain (job durations)
   JobSpec job;
   std::string default_out;            ///< reports/out/<name> beside the study file
+  RankBy rank_by = RankBy::p90_duration;  ///< default: P90 cost when every vessel has costs
+  std::string currency = "EUR";       ///< the unit of every cost (a label; no conversion)
 };
 
 [[nodiscard]] StudySpec read_study(const std::string& path);
