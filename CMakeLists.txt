@@ -78,6 +78,7 @@ endfunction()
 
 # Stages, top of the flow first (architecture.md). DEPENDS lists the stages a stage may use.
 workability_stage(core PRIVATE_LIBS toml11::toml11)
+workability_stage(plot DEPENDS core)
 workability_stage(climate DEPENDS core)
 workability_stage(jobs DEPENDS climate core)
 workability_stage(waves DEPENDS core)
@@ -86,7 +87,7 @@ workability_stage(response DEPENDS hydro waves core
                   PRIVATE_LIBS NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 workability_stage(workability DEPENDS response waves climate jobs core)
 workability_stage(study DEPENDS workability response hydro waves jobs climate core)
-workability_stage(report DEPENDS study workability jobs climate core)
+workability_stage(report DEPENDS study workability jobs climate plot core)
 
 # The executable: src/cli/*.cpp, one file per command; each file registers itself.
 file(GLOB WORKABILITY_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(workability_test_support STATIC support/test_support.cpp)
+add_library(workability_test_support STATIC support/test_support.cpp support/xml_check.cpp)
 target_include_directories(workability_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(workability_test_support PUBLIC workability_core GTest::gtest)
 # The team's reference data: ../shared/data beside the checkout. Tests that need it skip
