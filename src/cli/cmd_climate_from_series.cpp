@@ -1,5 +1,5 @@
 // workability climate-from-series --input FILE [--format ndbc|csv] [column options] --classes ...
-//     [--dt 2h] [--resample block-mean|block-start] [--chain full|rothkopf] [--monthly] --out DIR
+//     [--dt 2h] [--resample block-mean|block-start] [--chain full|rothkopf] [--monthly] [--no-series] --out DIR
 // A climate folder from a metocean time series (docs/formats/time_series.md): the
 // folder is accepted by `workability climate` and `workability jobs` (also --start-month and
 // --method replay when written with --monthly).
@@ -27,6 +27,8 @@ struct FromSeriesOptions {
   std::string classes;
   std::string chain = "full";
   bool monthly = false;
+  bool no_series = false;
+  std::string source_note;
   double min_row_transitions = 30.0;
   double min_row_exits = 5.0;
   std::string thresholds;
@@ -93,6 +95,8 @@ void run(const FromSeriesOptions& o, const workability::Progress& progress) {
   options.resample = parse_resample_rule(o.resample, "--resample", "");
   options.chain = parse_chain_estimator(o.chain, "--chain", "");
   options.monthly = o.monthly;
+  options.write_series = !o.no_series;
+  options.source_note = o.source_note;
   options.estimate.min_row_transitions = o.min_row_transitions;
   options.estimate.min_row_exits = o.min_row_exits;
   using csv::Order;
@@ -155,6 +159,9 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--scatter-period", o->scatter_period, "tz or tp: the scatter diagram's period");
       sub.add_option("--scatter-hs-classes", o->scatter_hs_classes, "Scatter Hs class edges [m] (default 0, 0.5, 1, ...)");
       sub.add_option("--scatter-period-classes", o->scatter_period_classes, "Scatter period class edges [s] (default 0, 1, 2, ...)");
+      sub.add_flag("--no-series", o->no_series, "Write the derived tables only: no series.csv or state_series.csv (a folder to ship; "
+                   "replay and per-step limits then need the full folder)");
+      sub.add_option("--source-note", o->source_note, "Text put first in climate.toml's source (attribution, site, period, command)");
       sub.add_option("--name", o->name, "Climate name (default: the input file's name)");
       sub.add_option("--out", o->out, "Output climate folder")->required();
       return [o, &globals] { run(*o, globals.progress()); };

@@ -317,14 +317,18 @@ std::string climate_toml(const SeriesClimateEstimate& e) {
   text += "name = " + toml_string(o.name) + "\n";
   text += "description = " + toml_string(fmt::format("{} sea states (Hs class limits {} m), {:g} h steps, from {}",
                                                      e.states.state_count, limits, dt, series.source)) + "\n";
-  text += "source = " + toml_string(fmt::format("{}; {}; resampled {:g} h -> {:g} h by {}; chain: {}", series.source, o.provenance,
+  const std::string note = o.source_note.empty() ? std::string() : o.source_note + "; derived from ";
+  text += "source = " + toml_string(fmt::format("{}{}; {}; resampled {:g} h -> {:g} h by {}; chain: {}",
+                                                note, series.source, o.provenance,
                                                 e.input_time_step_h, dt, to_string(o.resample), estimator_text(o))) + "\n";
   text += fmt::format("time_step_h = {}\n\n[states]\nfile = \"states.csv\"\n\n[transition_matrix]\nfile = \"transition_matrix.csv\"\n",
                       csv::format_number(dt));
   if (o.monthly) text += "\n[monthly_transition_matrices]\nfile = \"monthly_transition_matrices.csv\"\n";
   if (e.scatter && o.scatter_period == PeriodKind::tz) text += "\n[scatter]\nfile = \"scatter.csv\"\nhs_labels = \"class-upper\"\n";
-  text += "\n[state_series]\nfile = \"state_series.csv\"\n";
-  text += "\n[series]\nfile = \"series.csv\"\n";
+  if (o.write_series) {
+    text += "\n[state_series]\nfile = \"state_series.csv\"\n";
+    text += "\n[series]\nfile = \"series.csv\"\n";
+  }
   return text;
 }
 
@@ -357,8 +361,10 @@ std::vector<std::pair<std::string, std::string>> series_climate_files(const Seri
     files.emplace_back("scatter_by_month.csv", scatter_long_csv("month", p, 1, e.scatter->by_month));
     files.emplace_back("scatter_by_year.csv", scatter_long_csv("year", p, e.scatter->first_year, e.scatter->by_year));
   }
-  files.emplace_back("state_series.csv", state_series_csv(e));
-  files.emplace_back("series.csv", series_csv(e.series));
+  if (o.write_series) {
+    files.emplace_back("state_series.csv", state_series_csv(e));
+    files.emplace_back("series.csv", series_csv(e.series));
+  }
   files.emplace_back("gaps.csv", gaps_csv(e.series, e.gaps));
   files.emplace_back("climate.toml", climate_toml(e));
   return files;

@@ -38,6 +38,13 @@ struct SeriesClimateOptions {
   std::vector<double> scatter_hs_edges_m;      ///< empty: 0, 0.5, 1, ... above the largest Hs
   std::vector<double> scatter_period_edges_s;  ///< empty: 0, 1, 2, ... above the longest period
   std::string provenance;                  ///< how the series was read (for climate.toml source)
+  /// Written before the generated `source` text of climate.toml (attribution, site, period, the
+  /// command line; docs/formats/time_series.md, "Output folder"); empty: none.
+  std::string source_note;
+  /// false: the derived tables only, without series.csv and state_series.csv (nor their
+  /// [series] and [state_series] sections), so that a folder can be shipped without a copy of
+  /// the record it was derived from (docs/formats/time_series.md, "--no-series").
+  bool write_series = true;
 };
 
 /// Scatter counts of the series on the scatter's classes: all data, per calendar month, per year.
