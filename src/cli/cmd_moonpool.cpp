@@ -1,4 +1,4 @@
-// workability moonpool --vessel DIR --heading-deg H[,H...] --amplitude-m A[,A...]
+// workability moonpool --vessel DIR --heading-deg H[,H...]|FROM:STEP:TO --amplitude-m A[,A...]
 //                      [--periods P,P,... | --periods FROM:STEP:TO] [--threads N] --out OUT
 // Amplitude-dependent moonpool relative-motion response functions:
 //   OUT/moonpool_response.csv  period_s, omega_rad_s, heading_deg, amplitude_m,
@@ -28,7 +28,7 @@ namespace {
 
 struct MoonpoolOptions {
   std::string vessel;
-  std::vector<double> heading_deg;
+  std::string heading_deg;
   std::vector<double> amplitude_m;
   std::string periods = "3:0.333333333333:16";  // 40 periods, 3 .. 16 s
   int threads = 0;
@@ -55,10 +55,8 @@ void run_moonpool(const MoonpoolOptions& o, const workability::Progress& progres
   std::vector<double> omega;
   for (auto it = periods.rbegin(); it != periods.rend(); ++it) omega.push_back(2.0 * std::numbers::pi / *it);
   std::vector<double> headings;
-  for (double h : o.heading_deg) headings.push_back(h * std::numbers::pi / 180.0);
-  std::sort(headings.begin(), headings.end());
-  if (std::adjacent_find(headings.begin(), headings.end()) != headings.end())
-    throw InputError("--heading-deg", "", "headings must be distinct");
+  for (double h : workability::csv::parse_heading_grid(o.heading_deg, "--heading-deg"))
+    headings.push_back(h * std::numbers::pi / 180.0);
 
   progress.say(fmt::format("moonpool: {} for {} at {} periods x {} headings ...", hydro::to_string(vessel.hydrodynamics.method),
                            vessel.name, omega.size(), headings.size()));
@@ -109,9 +107,10 @@ const bool registered = workability::cli::register_command(
     [](CLI::App& sub, const workability::cli::GlobalOptions& globals) -> std::function<void()> {
       auto o = std::make_shared<MoonpoolOptions>();
       sub.add_option("--vessel", o->vessel, "Vessel folder with vessel.toml and a [moonpool] table")->required();
-      sub.add_option("--heading-deg", o->heading_deg, "Wave direction(s) in degrees (180 head seas, 90 beam seas)")
-          ->required()
-          ->delimiter(',');
+      sub.add_option("--heading-deg,--headings", o->heading_deg,
+                     "Wave direction(s) in degrees (180 head seas, 90 beam seas): H,H,... or FROM:STEP:TO "
+                     "(docs/formats.md, \"Heading lists\")")
+          ->required();
       sub.add_option("--amplitude-m", o->amplitude_m, "Regular-wave amplitude(s) in m (MARIN: 1,3)")
           ->required()
           ->delimiter(',');

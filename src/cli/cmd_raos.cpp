@@ -39,8 +39,7 @@ struct RaosOptions {
 
 std::vector<double> parse_headings_deg(const std::string& text) {
   std::vector<double> headings;
-  for (double d : workability::csv::parse_number_list(text, "--headings", workability::csv::Order::strictly_ascending,
-                                                      "numbers in degrees"))
+  for (double d : workability::csv::parse_heading_grid(text, "--headings"))
     headings.push_back(d * std::numbers::pi / 180.0);
   return headings;
 }
@@ -107,7 +106,7 @@ const bool registered = workability::cli::register_command(
       vessel->excludes(wamit);
       vessel->excludes(capytaine);
       sub.add_flag("--write-wamit", o->write_wamit, "Also write the hydrodynamic database in WAMIT format (.1 .3 .hst .frc .pot)");
-      sub.add_option("--headings", o->headings, "Wave directions in degrees, comma-separated (default: the database's own)");
+      sub.add_option("--headings", o->headings, "Wave directions in degrees: H,H,... or FROM:STEP:TO (docs/formats.md, \"Heading lists\"; default: the database's own)");
       sub.add_option("--out", o->out, "Output folder")->required();
       return [o, &globals] {
         if (o->wamit.empty() && o->capytaine.empty() && o->vessel.empty())

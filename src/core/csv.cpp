@@ -57,9 +57,15 @@ std::vector<double> parse_number_list(std::string_view text, const std::string& 
   return values;
 }
 
-std::vector<double> parse_number_grid(std::string_view text, const std::string& field, std::size_t max_count,
-                                      std::string_view what) {
+namespace {
+
+// The values of "FROM:STEP:TO" (FROM, FROM + STEP, ... up to TO) or of a comma list, unsorted,
+// refusing at once a range or list of more than max_count values. `lowest` is the smallest FROM
+// or value allowed (inclusive or not); the caller checks the rest.
+std::vector<double> grid_values(std::string_view text, const std::string& field, std::size_t max_count,
+                                std::string_view what, double lowest, bool lowest_allowed) {
   std::vector<double> out;
+  const auto below = [&](double v) { return lowest_allowed ? !(v >= lowest) : !(v > lowest); };
   if (text.find(':') != std::string_view::npos) {
     std::vector<double> parts;
     std::size_t start = 0;
@@ -70,9 +76,10 @@ std::vector<double> parse_number_grid(std::string_view text, const std::string& 
       parts.push_back(*v);
       start = end + 1;
     }
-    if (parts.size() != 3 || !(parts[0] > 0.0) || !(parts[1] > 0.0) || !(parts[2] >= parts[0]))
+    if (parts.size() != 3 || below(parts[0]) || !(parts[1] > 0.0) || !(parts[2] >= parts[0]))
       throw InputError(field, "",
-                       fmt::format("expected FROM:STEP:TO with 0 < FROM <= TO and STEP > 0, got '{}'", text));
+                       fmt::format("expected FROM:STEP:TO with {:g} {} FROM <= TO and STEP > 0, got '{}'", lowest,
+                                   lowest_allowed ? "<=" : "<", text));
     const double count = std::floor((parts[2] - parts[0]) / parts[1] + 1e-6) + 1.0;
     if (count > static_cast<double>(max_count))
       throw InputError(field, "", fmt::format("'{}' gives {:.4g} values, more than the {} allowed", text, count, max_count));
@@ -81,13 +88,35 @@ std::vector<double> parse_number_grid(std::string_view text, const std::string& 
   } else {
     out = parse_number_list(text, field, Order::any, what);
     for (double v : out)
-      if (!(v > 0.0)) throw InputError(field, "", fmt::format("expected {} > 0, got '{}'", what, v));
+      if (below(v)) throw InputError(field, "", fmt::format("expected {} {} {:g}, got '{}'", what, lowest_allowed ? ">=" : ">", lowest, v));
     if (out.size() > max_count)
       throw InputError(field, "", fmt::format("{} values, more than the {} allowed", out.size(), max_count));
   }
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> parse_number_grid(std::string_view text, const std::string& field, std::size_t max_count,
+                                      std::string_view what) {
+  std::vector<double> out = grid_values(text, field, max_count, what, 0.0, false);
   std::sort(out.begin(), out.end());
   if (std::adjacent_find(out.begin(), out.end()) != out.end())
     throw InputError(field, "", fmt::format("the {} must be distinct", what));
+  return out;
+}
+
+std::vector<double> parse_heading_grid(std::string_view text, const std::string& field) {
+  // "numbers in degrees" keeps the message of a cell that is not a number as the raos command
+  // has always given it (docs/formats.md, "Heading lists").
+  std::vector<double> out = grid_values(text, field, max_heading_count, "numbers in degrees", 0.0, true);
+  for (double v : out)
+    if (v > 360.0) throw InputError(field, "", fmt::format("expected headings in 0..360 deg, got {:g}", v));
+  std::sort(out.begin(), out.end());
+  for (std::size_t i = 1; i < out.size(); ++i)
+    if (out[i] == out[i - 1]) throw InputError(field, "", fmt::format("heading {:g} deg is given twice", out[i]));
+  if (out.size() > 1 && out.front() == 0.0 && out.back() == 360.0)
+    throw InputError(field, "", "headings 0 and 360 deg are the same direction; give one of them");
   return out;
 }
 

@@ -65,6 +65,15 @@ enum class Order { any, strictly_ascending };
 [[nodiscard]] std::vector<double> parse_number_grid(std::string_view text, const std::string& field,
                                                     std::size_t max_count, std::string_view what = "numbers");
 
+/// The most headings a heading list may give: the WAMIT reader's bound (docs/formats/limits.md).
+inline constexpr std::size_t max_heading_count = 3600;
+
+/// Wave headings in degrees from "H,H,..." or "FROM:STEP:TO", the one syntax of every command's
+/// heading option (docs/formats.md, "Heading lists"): each in 0..360 deg, distinct as directions
+/// (0 and 360 are the same heading), returned ascending, at most max_heading_count of them.
+/// Errors name `field`.
+[[nodiscard]] std::vector<double> parse_heading_grid(std::string_view text, const std::string& field);
+
 /// Builds CSV text: header first, then rows. Numbers are written with up to 10 significant
 /// digits; writing a NaN or an infinity throws std::logic_error (none may reach a report).
 class Writer {

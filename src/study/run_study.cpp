@@ -8,23 +8,12 @@
 #include "climate/io/climate_reader.hpp"
 #include "core/degrees.hpp"
 #include "core/error.hpp"
+#include "study/limits_run.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/io/criteria_reader.hpp"
 #include "workability/scatter_workability.hpp"
 
 namespace workability::study {
-
-namespace {
-
-
-void note_energy_outside(const operability::LimitTable& t, const std::string& vessel, std::vector<std::string>& notes) {
-  for (std::size_t ip = 0; ip < t.period_s.size(); ++ip)
-    if (t.energy_outside_raos[ip] > 0.01)
-      notes.push_back(fmt::format("{}: at period {} s, {:.1f} % of the wave energy lies outside the RAO frequencies "
-                                  "and is not counted in the responses", vessel, t.period_s[ip], 100.0 * t.energy_outside_raos[ip]));
-}
-
-}  // namespace
 
 StudyResult run_study(const StudySpec& spec, const Progress& progress) {
   StudyResult result;

@@ -53,7 +53,7 @@ add_test(NAME cli.study_default_runs_the_whole_chain
 set_tests_properties(cli.study_default_runs_the_whole_chain PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "vessel,heading_deg,workability_pct,mean_h,p50_h,p90_h[^\n]*\ndsv-80,180,[0-9.]+,[0-9.]+,[^\n]*\n.*dsv-110,90,.*heading_deg,tz_s,criterion,limiting_hs_m.*heading_deg,criterion,workability_pct")
 add_test(NAME cli.limits_on_a_scatter_diagram
-         COMMAND sh -c "${WK} -q limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-110 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-bulk-carrier.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv --headings 180,90 --out ${CLI_OUT}/limits && grep -c . ${CLI_OUT}/limits/limiting_hs.csv && grep '^90,all' ${CLI_OUT}/limits/workability.csv")
+         COMMAND sh -c "${WK} -q limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-110 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-bulk-carrier.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 180,90 --out ${CLI_OUT}/limits && grep -c . ${CLI_OUT}/limits/limiting_hs.csv && grep '^90,all' ${CLI_OUT}/limits/workability.csv")
 # 2 headings x 18 periods x (6 criteria + all) rows + header = 253 lines
 set_tests_properties(cli.limits_on_a_scatter_diagram PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "^253\n90,all,[0-9.]+,ok")
 
@@ -71,7 +71,33 @@ add_test(NAME cli.study_strip_theory_against_the_panel_method
          COMMAND sh -c "${WK} -q study ${PROJECT_SOURCE_DIR}/reports/dsv-hydrodynamics.toml --out ${CLI_OUT}/study_hydro && cat ${CLI_OUT}/study_hydro/study_summary.csv && grep -c '3-D panel method on 48 frequencies' ${CLI_OUT}/study_hydro/notes.txt")
 set_tests_properties(cli.study_strip_theory_against_the_panel_method PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "dsv-80-strip,180,[0-9.]+,[^\n]*\n.*dsv-80-panel,90,[0-9.]+,[^\n]*\n1\n")
-workability_cli_error(missing_criteria "nowhere.toml: no such file \\(expected a criteria file here\\)" limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${BADC}/nowhere.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv)
+workability_cli_error(missing_criteria "nowhere.toml: no such file \\(expected a criteria file here\\)" limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${BADC}/nowhere.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34)
+# limits as careful as a study (docs/formats/limits.md, "The scatter diagram's Hs labels"):
+# the Hs label convention from the data, never assumed; --gamma only with JONSWAP; one heading syntax.
+set(LIMITS_V --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${PROJECT_SOURCE_DIR}/criteria/marin-dsv.toml)
+set(LIMITS_V_SH "--vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${PROJECT_SOURCE_DIR}/criteria/marin-dsv.toml")
+workability_cli_error(limits_scatter_without_convention "scatter.csv: header: first cell 'hs_m.tz_s' does not state whether the Hs labels are class centres or upper limits \\(hs_centre_m or hs_upper_m\\); give --hs-labels class-centre or class-upper" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv)
+workability_cli_error(limits_hs_labels_contradict_the_file "--hs-labels: .*northsea-nora3-2000/scatter.csv states class-upper Hs labels \\(header 'hs_upper_m'\\), not class-centre" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northsea-nora3-2000/scatter.csv --hs-labels class-centre)
+workability_cli_error(limits_hs_labels_with_a_climate_folder "--hs-labels: .*northatlantic-iacs-rec34 is a climate folder: its climate.toml states the Hs labels; drop --hs-labels" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --hs-labels class-centre)
+workability_cli_error(limits_gamma_3_3_with_pierson_moskowitz "--gamma: applies to --spectrum jonswap only" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --spectrum pierson-moskowitz --gamma 3.3)
+workability_cli_error(limits_heading_above_360 "--headings: expected headings in 0..360 deg, got 400" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 180,400)
+workability_cli_error(limits_heading_0_and_360 "--headings: headings 0 and 360 deg are the same direction; give one of them" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 0:90:360)
+workability_cli_error(limits_heading_twice "--headings: heading 90 deg is given twice" limits ${LIMITS_V} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 90,180,90)
+# A CSV that states its convention needs no --hs-labels; a range of headings; the notes a study gives.
+add_test(NAME cli.limits_heading_range_on_a_stated_csv
+         COMMAND sh -c "${WK} -q limits ${LIMITS_V_SH} --scatter ${PROJECT_SOURCE_DIR}/climates/northsea-nora3-2000/scatter.csv --headings 90:45:180 --out ${CLI_OUT}/limits_range && cut -d, -f1 ${CLI_OUT}/limits_range/limiting_hs.csv | uniq | tr '\\n' ' ' && echo && grep -c 'of the wave energy lies outside the RAO frequencies' ${CLI_OUT}/limits_range/notes.txt && grep -e '^headings' -e '^spectrum' -e '^criterion roll' ${CLI_OUT}/limits_range/notes.txt")
+set_tests_properties(cli.limits_heading_range_on_a_stated_csv PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+  "^heading_deg 90 135 180 \n[1-9][0-9]*\nheadings 90, 135, 180 deg relative to the bow \\(180 head seas\\). RAOs interpolated linearly between their headings, never extrapolated\nspectrum pierson-moskowitz on the scatter's tz classes. long-crested \\(no spreading\\)\ncriterion roll: statistic mpm-n \\(most probable maximum in N = 1000 oscillations\\)\n$")
+# The same heading syntax in raos and moonpool (docs/formats.md, "Heading lists").
+add_test(NAME cli.raos_heading_range
+         COMMAND sh -c "${WK} -q raos --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --headings 90:45:180 --out ${CLI_OUT}/raos_range && grep -v '^#' ${CLI_OUT}/raos_range/raos.csv | cut -d, -f3 | sort -un | tr '\\n' ' ' && echo end")
+set_tests_properties(cli.raos_heading_range PROPERTIES PASS_REGULAR_EXPRESSION "^heading_deg 90 135 180 end")
+workability_cli_error(raos_heading_above_360 "--headings: expected headings in 0..360 deg, got 361" raos --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --headings 90:271:361)
+workability_cli_error(moonpool_heading_twice "--heading-deg: heading 180 deg is given twice" moonpool --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --heading-deg 180,90,180 --amplitude-m 1)
+add_test(NAME cli.limits_jonswap_gamma_in_the_notes
+         COMMAND sh -c "${WK} -q limits ${LIMITS_V_SH} --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34/scatter.csv --hs-labels class-centre --spectrum jonswap --gamma 2 --headings 180 --out ${CLI_OUT}/limits_jonswap && grep '^spectrum' ${CLI_OUT}/limits_jonswap/notes.txt")
+set_tests_properties(cli.limits_jonswap_gamma_in_the_notes PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
+  "^spectrum jonswap \\(gamma 2\\) on the scatter's tz classes. long-crested \\(no spreading\\)\n$")
 
 # Jobs at a limiting Hs (docs/method.md, "Job limits"): on a class edge the chain's own answer;
 # between edges, with a resume limit, by both methods.

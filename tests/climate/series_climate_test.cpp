@@ -104,3 +104,24 @@ TEST(SeriesClimate, MonthlyMatricesOutOfOrderAreAnErrorNamingTheLine) {
     EXPECT_EQ(std::string(e.what()), path.string() + ": line 6: expected month 3 from-state 1 (months 1..12, states 1..n, in order)");
   }
 }
+
+// The Hs label convention of a scatter CSV comes from its header, else from the option, never
+// assumed (docs/formats/limits.md, "The scatter diagram's Hs labels").
+TEST(ScatterLabels, StatedByTheHeaderOrByTheOptionNeverAssumed) {
+  const auto dir = test::temporary_folder("scatter_labels");
+  const auto upper = test::write_file(dir / "upper.csv", "hs_upper_m,5.5,6.5\n1,1,1\n2,1,1\n").string();
+  const auto plain = test::write_file(dir / "plain.csv", "hs_m\\tz_s,5.5,6.5\n0.5,1,1\n1.5,1,1\n").string();
+  std::vector<std::string> notes;
+  const ScatterDiagram u = read_scatter_stated(upper, std::nullopt, "--hs-labels", notes);
+  EXPECT_DOUBLE_EQ(u.hs_lower_m[1], 1.0);
+  EXPECT_DOUBLE_EQ(u.hs_upper_m[1], 2.0);
+  const ScatterDiagram c = read_scatter_stated(plain, std::string("class-centre"), "--hs-labels", notes);
+  EXPECT_DOUBLE_EQ(c.hs_lower_m[1], 1.0);
+  EXPECT_DOUBLE_EQ(c.hs_upper_m[1], 2.0);
+  EXPECT_NE(test::input_error_message([&] { (void)read_scatter_stated(plain, std::nullopt, "--hs-labels", notes); })
+                .find("plain.csv: header: first cell 'hs_m\\tz_s' does not state"), std::string::npos);
+  EXPECT_NE(test::input_error_message([&] { (void)read_scatter_stated(upper, std::string("class-centre"), "--hs-labels", notes); })
+                .find("--hs-labels: "), std::string::npos);
+  EXPECT_EQ(stated_hs_labels("hs_centre_m"), std::optional<std::string>("class-centre"));
+  EXPECT_FALSE(stated_hs_labels("hs_m"));
+}

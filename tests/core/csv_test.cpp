@@ -179,3 +179,19 @@ TEST(TomlFile, StringsWrittenAreReadBackAsGiven) {
   EXPECT_EQ(t.string("name"), text);
   EXPECT_EQ(toml_string("a \"b\" \\ c"), "\"a \\\"b\\\" \\\\ c\"");
 }
+
+// One heading syntax for every command (docs/formats.md, "Heading lists").
+TEST(Csv, HeadingGridTakesARangeOrAListInDegrees) {
+  EXPECT_EQ(csv::parse_heading_grid("90:45:180", "--headings"), (std::vector<double>{90, 135, 180}));
+  EXPECT_EQ(csv::parse_heading_grid("180,0,90", "--headings"), (std::vector<double>{0, 90, 180}));
+  EXPECT_EQ(csv::parse_heading_grid("0:90:270", "--headings"), (std::vector<double>{0, 90, 180, 270}));
+  const auto message = [](const std::string& text) {
+    return test::input_error_message([&] { (void)csv::parse_heading_grid(text, "--headings"); });
+  };
+  EXPECT_EQ(message("180,400"), "--headings: expected headings in 0..360 deg, got 400");
+  EXPECT_EQ(message("-10,90"), "--headings: expected numbers in degrees >= 0, got '-10'");
+  EXPECT_EQ(message("90,180,90"), "--headings: heading 90 deg is given twice");
+  EXPECT_EQ(message("0:90:360"), "--headings: headings 0 and 360 deg are the same direction; give one of them");
+  EXPECT_EQ(message("0,x"), "--headings: expected comma-separated numbers in degrees, got 'x'");
+  EXPECT_EQ(message("0:1e-4:360"), "--headings: '0:1e-4:360' gives 3.6e+06 values, more than the 3600 allowed");
+}

@@ -190,8 +190,10 @@ void class_edges_from_labels(const std::vector<double>& labels, bool centres, st
 
 }  // namespace
 
-ScatterDiagram read_scatter(const std::string& path, const std::string& hs_labels, std::vector<std::string>& notes) {
-  const auto table = csv::read_file(path);
+namespace {
+
+ScatterDiagram scatter_from_table(const csv::Table& table, const std::string& hs_labels, std::vector<std::string>& notes) {
+  const std::string& path = table.path;
   if (hs_labels != "class-centre" && hs_labels != "class-upper")
     throw InputError(path, "hs_labels", "expected 'class-centre' or 'class-upper', got '" + hs_labels + "'");
   std::vector<double> tz;
@@ -231,6 +233,32 @@ ScatterDiagram read_scatter(const std::string& path, const std::string& hs_label
   class_edges_from_labels(hs, hs_labels == "class-centre", s.hs_lower_m, s.hs_upper_m, s.hs_centre_m);
   class_edges_from_labels(tz, true, s.tz_lower_s, s.tz_upper_s, s.tz_centre_s);
   return s;
+}
+
+}  // namespace
+
+ScatterDiagram read_scatter(const std::string& path, const std::string& hs_labels, std::vector<std::string>& notes) {
+  return scatter_from_table(csv::read_file(path), hs_labels, notes);
+}
+
+std::optional<std::string> stated_hs_labels(const std::string& first_header_cell) {
+  if (first_header_cell == "hs_upper_m") return "class-upper";
+  if (first_header_cell == "hs_centre_m" || first_header_cell == "hs_center_m") return "class-centre";
+  return std::nullopt;
+}
+
+ScatterDiagram read_scatter_stated(const std::string& path, const std::optional<std::string>& hs_labels,
+                                   const std::string& option, std::vector<std::string>& notes) {
+  const auto table = csv::read_file(path);
+  const std::string first = table.header.empty() ? std::string() : table.header.front();
+  const auto stated = stated_hs_labels(first);
+  if (stated && hs_labels && *hs_labels != *stated)
+    throw InputError(option, "", fmt::format("{} states {} Hs labels (header '{}'), not {}", path, *stated, first, *hs_labels));
+  if (!stated && !hs_labels)
+    throw InputError(path, "header", fmt::format("first cell '{}' does not state whether the Hs labels are class centres or "
+                                                 "upper limits (hs_centre_m or hs_upper_m); give {} class-centre or "
+                                                 "class-upper", first, option));
+  return scatter_from_table(table, stated ? *stated : *hs_labels, notes);
 }
 
 namespace {
