@@ -8,6 +8,7 @@
 #include "climate/io/climate_reader.hpp"
 #include "core/degrees.hpp"
 #include "core/error.hpp"
+#include "study/limits_run.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/heading_policy.hpp"
 #include "workability/io/criteria_reader.hpp"
@@ -17,13 +18,6 @@ namespace workability::study {
 
 namespace {
 
-
-void note_energy_outside(const operability::LimitTable& t, const std::string& vessel, std::vector<std::string>& notes) {
-  for (std::size_t ip = 0; ip < t.period_s.size(); ++ip)
-    if (t.energy_outside_raos[ip] > 0.01)
-      notes.push_back(fmt::format("{}: at period {} s, {:.1f} % of the wave energy lies outside the RAO frequencies "
-                                  "and is not counted in the responses", vessel, t.period_s[ip], 100.0 * t.energy_outside_raos[ip]));
-}
 
 // The policy's scatter workability and which heading governed it.
 void policy_on_scatter(const VesselSpec& vs, const StudySpec& spec, const climate::ScatterDiagram& scatter, VesselResult& vr) {
