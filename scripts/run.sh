@@ -7,4 +7,7 @@ bash "$root/scripts/install-deps.sh"
 WORKABILITY_TARGET=workability bash "$root/scripts/build.sh"
 out="${1:-$root/reports/out/default}"
 "$root/build/workability" study "$root/reports/default.toml" --out "$out"
-echo "report written to $out (study_summary.csv first)"
+echo "report written to $out (report.html to read; study_summary.csv and study_ranking.csv for other programs)"
+# The tender study: two vessels on DP, costs and start months (docs/formats/study.md).
+"$root/build/workability" study "$root/reports/tender-dsv.toml"
+echo "tender report written to $root/reports/out/tender-dsv/report.html"

@@ -29,6 +29,9 @@ struct Series {
   std::string label;
   std::vector<double> x, y;
   LineStyle style = LineStyle::line;
+  /// The palette entry (series_colour) to draw it in; empty: its index among the series. Two
+  /// series of one thing (a vessel's P50 and P90) share a colour and differ in style.
+  std::optional<std::size_t> colour;
 };
 
 /// Background weights drawn as grey-shaded circles whose area is proportional to weight (e.g. a

@@ -90,7 +90,7 @@ std::vector<LegendEntry> legend_entries(const XYChart& chart) {
     entries.push_back({chart.bubble_label, "#999999", Swatch::bubble});
   for (std::size_t i = 0; i < chart.series.size(); ++i)
     if (!chart.series[i].label.empty())
-      entries.push_back({chart.series[i].label, line_colour(i), swatch_of(chart.series[i].style)});
+      entries.push_back({chart.series[i].label, line_colour(chart.series[i].colour.value_or(i)), swatch_of(chart.series[i].style)});
   return entries;
 }
 
@@ -170,14 +170,14 @@ void draw_line_series(SvgWriter& w, const Series& s, std::size_t index, const Sc
   }
   if (lone) d.line_to(sx(s.x.back()), sy(s.y.back()));
   if (d.empty()) return;
-  Attributes a{attr("d", d.str()), attr("fill", "none"), attr("stroke", line_colour(index)), attr("stroke-width", 2),
+  Attributes a{attr("d", d.str()), attr("fill", "none"), attr("stroke", line_colour(s.colour.value_or(index))), attr("stroke-width", 2),
                attr("stroke-linejoin", "round"), attr("stroke-linecap", "round")};
   if (s.style == LineStyle::dashed) a.push_back(attr("stroke-dasharray", "6 4"));
   w.empty("path", a);
 }
 
 void draw_points(SvgWriter& w, const Series& s, std::size_t index, const Scale& sx, const Scale& sy) {
-  w.open("g", {attr("fill", line_colour(index))});
+  w.open("g", {attr("fill", line_colour(s.colour.value_or(index)))});
   for (std::size_t i = 0; i < s.x.size(); ++i)
     if (finite_point(s.x[i], s.y[i])) w.empty("circle", {attr("cx", sx(s.x[i])), attr("cy", sy(s.y[i])), attr("r", 3)});
   w.close();

@@ -16,7 +16,7 @@ JobSummaryRow summarise(const std::string& method, const jobs::DurationDistribut
   r.p50_h = jobs::quantile_h(d, 0.5);
   r.p90_h = jobs::quantile_h(d, 0.9);
   r.mean_interruptions = d.mean_interruptions;
-  r.mean_downtime_h = d.mean_waiting_h;
+  r.mean_waiting_h = d.mean_waiting_h;
   r.mean_penalty_h = d.mean_penalty_h;
   r.unresolved_tail = d.tail_mass;
   return r;
@@ -38,7 +38,7 @@ void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, co
   bool plain = true;
   for (const auto& r : runs) plain = plain && r.start_month == 0 && r.method != jobs::JobMethod::replay;
   const std::vector<std::string> columns{"method", "mean_h", "std_h", "p10_h", "p50_h", "p90_h", "mean_interruptions",
-                                         "mean_downtime_h", "mean_penalty_h", "standard_error_h", "realisations",
+                                         "mean_waiting_h", "mean_penalty_h", "standard_error_h", "realisations",
                                          "unresolved_tail_probability"};
   std::vector<std::string> header = columns;
   if (!plain) header.insert(header.begin(), "start_month");
@@ -49,7 +49,7 @@ void write_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out, co
     const JobSummaryRow r = summarise(run);
     if (!plain) w.cell(month(run.start_month));
     w.cell(r.method).cell(r.mean_h).cell(r.std_h).cell(r.p10_h).cell(r.p50_h).cell(r.p90_h).cell(r.mean_interruptions)
-        .cell(r.mean_downtime_h).cell(r.mean_penalty_h).cell(r.standard_error_h).cell(r.realisations).cell(r.unresolved_tail);
+        .cell(r.mean_waiting_h).cell(r.mean_penalty_h).cell(r.standard_error_h).cell(r.realisations).cell(r.unresolved_tail);
     w.end_row();
     for (const auto& [duration, probability] : cdf_points(run.distribution)) {
       cdf.cell(month(run.start_month)).cell(r.method).cell(duration).cell(probability);
@@ -73,8 +73,8 @@ void note_job_runs(const std::vector<jobs::JobRun>& runs, OutputFolder& out) {
     replay = replay || r.method == jobs::JobMethod::replay;
     seasonal = seasonal || r.start_month != 0;
   }
-  out.note("job_duration_summary.csv: mean_downtime_h is the mean time waiting for workable weather (including before "
-           "the first start); mean_penalty_h the mean worked time lost to penalties; elapsed = work + downtime + penalty");
+  out.note("job_duration_summary.csv: mean_waiting_h is the mean time waiting for workable weather (including before "
+           "the first start); mean_penalty_h the mean worked time lost to penalties; elapsed = work + waiting + penalty");
   if (replay)
     out.note("replay: realisations = starts whose job finished within the record; unresolved_tail_probability = the "
              "fraction of starts whose job did not finish before a gap or the end of the record (left out, so the "
@@ -123,11 +123,11 @@ std::string cdf_csv(const jobs::DurationDistribution& d, csv::Precision precisio
 }
 
 void JobReport::write_into(OutputFolder& out, const std::string& prefix) const {
-  csv::Writer w({"method", "mean_h", "std_h", "p10_h", "p50_h", "p90_h", "mean_interruptions", "mean_downtime_h",
+  csv::Writer w({"method", "mean_h", "std_h", "p10_h", "p50_h", "p90_h", "mean_interruptions", "mean_waiting_h",
                  "mean_penalty_h", "standard_error_h", "realisations", "unresolved_tail_probability"});
   for (const auto& r : rows_) {
     w.cell(r.method).cell(r.mean_h).cell(r.std_h).cell(r.p10_h).cell(r.p50_h).cell(r.p90_h).cell(r.mean_interruptions)
-        .cell(r.mean_downtime_h).cell(r.mean_penalty_h).cell(r.standard_error_h).cell(r.realisations).cell(r.unresolved_tail);
+        .cell(r.mean_waiting_h).cell(r.mean_penalty_h).cell(r.standard_error_h).cell(r.realisations).cell(r.unresolved_tail);
     w.end_row();
   }
   out.add(prefix + "job_duration_summary.csv", w.text());
@@ -135,8 +135,8 @@ void JobReport::write_into(OutputFolder& out, const std::string& prefix) const {
     out.add(prefix + (i == 0 ? std::string("job_duration_cdf.csv") : "job_duration_cdf_" + std::string(cdfs_[i].first == "monte-carlo" ? "monte_carlo" : cdfs_[i].first) + ".csv"),
             cdf_csv(cdfs_[i].second));
   if (!prefix.empty()) return;  // the study says it once
-  out.note("job_duration_summary.csv: mean_downtime_h is the mean time waiting for workable weather (including before "
-           "the first start); mean_penalty_h the mean worked time lost to penalties; elapsed = work + downtime + penalty");
+  out.note("job_duration_summary.csv: mean_waiting_h is the mean time waiting for workable weather (including before "
+           "the first start); mean_penalty_h the mean worked time lost to penalties; elapsed = work + waiting + penalty");
 }
 
 }  // namespace workability::report

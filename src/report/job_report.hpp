@@ -17,7 +17,7 @@ namespace workability::report {
 struct JobSummaryRow {
   std::string method;
   double mean_h = 0, std_h = 0, p10_h = 0, p50_h = 0, p90_h = 0;
-  double mean_interruptions = 0, mean_downtime_h = 0, mean_penalty_h = 0;
+  double mean_interruptions = 0, mean_waiting_h = 0, mean_penalty_h = 0;
   double standard_error_h = 0, unresolved_tail = 0;
   std::size_t realisations = 0;
 };

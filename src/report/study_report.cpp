@@ -9,6 +9,7 @@
 
 #include "core/csv.hpp"
 #include "core/degrees.hpp"
+#include "report/html_report.hpp"
 #include "report/job_report.hpp"
 #include "study/ranking.hpp"
 
@@ -111,6 +112,7 @@ struct SummaryRow {
   const jobs::JobRun* run = nullptr;
   const jobs::CostDistribution* cost = nullptr;
   std::optional<operability::JobLimit> limit;
+  std::string limit_criterion;
   std::optional<double> workable_fraction;
   std::string share;
 };
@@ -123,7 +125,8 @@ std::vector<std::string> summary_columns(bool by_month, bool costs) {
     c.emplace_back(x);
   if (costs)
     for (const char* x : {"mean_cost", "p50_cost", "p90_cost", "currency", "cost_method"}) c.emplace_back(x);
-  for (const char* x : {"job_limit_hs_m", "job_resume_limit_hs_m", "job_limit_tz_s", "job_workable_pct", "method", "heading_share"})
+  for (const char* x : {"job_limit_hs_m", "job_resume_limit_hs_m", "job_limit_tz_s", "job_limit_criterion", "job_workable_pct",
+                        "method", "heading_share"})
     c.emplace_back(x);
   return c;
 }
@@ -136,7 +139,7 @@ void write_summary_row(csv::Writer& w, const SummaryRow& r, bool by_month, bool 
   w.cell(r.workability ? std::optional<double>(100.0 * *r.workability) : std::nullopt);
   if (r.run) {
     const JobSummaryRow s = summarise(*r.run);
-    w.cell(s.mean_h).cell(s.std_h).cell(s.p10_h).cell(s.p50_h).cell(s.p90_h).cell(s.mean_interruptions).cell(s.mean_downtime_h)
+    w.cell(s.mean_h).cell(s.std_h).cell(s.p10_h).cell(s.p50_h).cell(s.p90_h).cell(s.mean_interruptions).cell(s.mean_waiting_h)
         .cell(s.mean_penalty_h);
   } else {
     for (int i = 0; i < 8; ++i) w.cell("");
@@ -149,8 +152,8 @@ void write_summary_row(csv::Writer& w, const SummaryRow& r, bool by_month, bool 
       for (int i = 0; i < 5; ++i) w.cell("");
     }
   }
-  if (r.limit) w.cell(r.limit->stop_hs_m).cell(r.limit->resume_hs_m).cell(r.limit->stop_tz_s);
-  else w.cell("").cell("").cell("");
+  if (r.limit) w.cell(r.limit->stop_hs_m).cell(r.limit->resume_hs_m).cell(r.limit->stop_tz_s).cell(r.limit_criterion);
+  else w.cell("").cell("").cell("").cell("");
   w.cell(r.workable_fraction ? std::optional<double>(100.0 * *r.workable_fraction) : std::nullopt);
   w.cell(r.run ? std::string(jobs::to_string(r.run->method)) : std::string()).cell(r.share);
   w.end_row();
@@ -257,7 +260,10 @@ void write_study(const study::StudyResult& r, OutputFolder& out, csv::Precision 
         continue;
       }
       const study::HeadingJob& hj = v.jobs[ih];
-      if (!hj.unlimited) base.limit = hj.limit;
+      if (!hj.unlimited) {
+        base.limit = hj.limit;
+        base.limit_criterion = hj.limit_criterion;
+      }
       add_job_rows(rows, base, hj);
       write_job_runs(hj.runs, out, fmt::format("{}jobs_heading_{}/", dir, *base.heading_deg), precision);
     }
@@ -270,7 +276,10 @@ void write_study(const study::StudyResult& r, OutputFolder& out, csv::Precision 
       base.workability = v.policy.workability;
       base.share = heading_share_text(v.policy);
       if (v.policy.job) {
-        if (v.policy.policy == operability::HeadingPolicy::best && !v.policy.job->unlimited) base.limit = v.policy.job->limit;
+        if (v.policy.policy == operability::HeadingPolicy::best && !v.policy.job->unlimited) {
+          base.limit = v.policy.job->limit;
+          base.limit_criterion = v.policy.job->limit_criterion;
+        }
         add_job_rows(rows, base, *v.policy.job);
         write_job_runs(v.policy.job->runs, out, dir + "jobs_policy/", precision);
       } else {
@@ -280,8 +289,8 @@ void write_study(const study::StudyResult& r, OutputFolder& out, csv::Precision 
     for (const auto& row : rows) write_summary_row(summary, row, by_month, costs, r.spec.currency);
   }
   out.add("study_summary.csv", summary.text());
+  const auto ranking = r.job_climate ? study::rank_vessels(r) : std::vector<study::RankedVessel>{};
   if (r.job_climate) {
-    const auto ranking = study::rank_vessels(r);
     out.add("study_ranking.csv", ranking_csv(r, ranking, precision));
     std::vector<jobs::JobRun> all;
     for (const auto& v : r.vessels)
@@ -317,6 +326,10 @@ void write_study(const study::StudyResult& r, OutputFolder& out, csv::Precision 
                     "0.01 s, costs 1, probabilities 6 significant digits; docs/formats/study.md, \"Precision\"); "
                     "--precision full keeps every digit");
   for (const auto& n : notes) out.note(relative_to_study(n, r.spec.file));
+  // The page and its charts, also as files for a tender document.
+  const std::vector<Plot> plots = study_plots(r);
+  for (const auto& p : plots) out.add("plots/" + p.file, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + p.svg + "\n");
+  out.add("report.html", study_html(r, ranking, plots, out.notes()));
 }
 
 }  // namespace workability::report

@@ -73,6 +73,15 @@ std::vector<jobs::CostDistribution> run_costs(const jobs::CostRates& rates, cons
   return out;
 }
 
+// The criterion that governs heading ih at the table period nearest tz.
+std::string governing_at(const operability::LimitTable& t, std::size_t ih, double tz) {
+  std::size_t best = 0;
+  for (std::size_t ip = 1; ip < t.period_s.size(); ++ip)
+    if (std::abs(t.period_s[ip] - tz) < std::abs(t.period_s[best] - tz)) best = ip;
+  const std::size_t g = t.governing(ih, best);
+  return g < t.criteria.size() ? t.criteria[g] : std::string();
+}
+
 HeadingJob run_on_weather(HeadingJob hj, const JobSpec& spec, const JobClimate& jc, const std::string& study_file,
                           const std::optional<jobs::CostRates>& cost) {
   const std::string source = jc.climate.folder + "/climate.toml";
@@ -105,6 +114,7 @@ std::vector<HeadingJob> job_durations(const JobSpec& spec, const JobClimate& jc,
     HeadingJob hj;
     hj.heading_rad = table.heading_rad[ih];
     hj.limit = operability::job_limit_on_states(table, ih, c.states, c.folder + "/states.csv");
+    hj.limit_criterion = governing_at(table, ih, hj.limit.stop_tz_s);
     if (jc.series) {
       const auto limits = operability::step_limits(table, ih, *jc.series, source);
       jobs::SeriesWeatherOptions o;

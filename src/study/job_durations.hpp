@@ -26,6 +26,7 @@ struct HeadingJob {
   double heading_rad = 0.0;
   operability::JobLimit limit;        ///< on the climate's Tz(Hs) relation
   bool unlimited = false;             ///< no criterion limits the job: every state is workable
+  std::string limit_criterion;        ///< the criterion governing at the limit (at the table period nearest stop_tz_s)
   jobs::JobWeather weather;           ///< without its history (kept small)
   std::vector<jobs::JobRun> runs;     ///< by start month, then method
   /// With costs: runs[i]'s cost distribution (docs/method.md, "Job cost").

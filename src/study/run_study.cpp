@@ -68,6 +68,32 @@ HeadingJob geographic_job(const VesselSpec& vs, const StudySpec& spec, const Job
   return job_on_step_limits(spec.job, jc, geo.limits, operability::JobLimit{}, spec.file, vs.cost);
 }
 
+// Two vessels whose job limits agree at every heading have the same job rows: say why, so that
+// a reader does not take equal rows for a fault (the criterion governing at the limit is one
+// that the difference between the vessels does not touch).
+void note_equal_job_limits(StudyResult& r) {
+  for (std::size_t a = 0; a < r.vessels.size(); ++a)
+    for (std::size_t b = a + 1; b < r.vessels.size(); ++b) {
+      const auto& x = r.vessels[a].jobs;
+      const auto& y = r.vessels[b].jobs;
+      if (x.empty() || x.size() != y.size()) continue;
+      bool same = true;
+      std::string criteria;
+      for (std::size_t ih = 0; ih < x.size(); ++ih) {
+        same = same && !x[ih].unlimited && !y[ih].unlimited && std::abs(x[ih].limit.stop_hs_m - y[ih].limit.stop_hs_m) < 1e-9 &&
+               std::abs(x[ih].limit.resume_hs_m - y[ih].limit.resume_hs_m) < 1e-9;
+        if (criteria.find(x[ih].limit_criterion) == std::string::npos)
+          criteria += (criteria.empty() ? "" : ", ") + x[ih].limit_criterion;
+      }
+      if (!same) continue;
+      r.notes.push_back(fmt::format("{} and {} have the same job limits at every heading, so the same job durations: at the "
+                                    "limit (Tz {:.1f} s and near) {} governs for both; where they differ (workability_pct, "
+                                    "limiting_hs.csv) other criteria govern, at sea states above the job limit on this "
+                                    "climate's Tz(Hs) relation (docs/method.md, \"Job limits\")",
+                                    r.vessels[a].name, r.vessels[b].name, x.front().limit.stop_tz_s, criteria));
+    }
+}
+
 }  // namespace
 
 StudyResult run_study(const StudySpec& spec, const Progress& progress) {
@@ -158,6 +184,7 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
                              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
     result.vessels.push_back(std::move(vr));
   }
+  note_equal_job_limits(result);
   return result;
 }
 

@@ -13,7 +13,7 @@ set_tests_properties(cli.climate_writes_characteristics PROPERTIES PASS_REGULAR_
 add_test(NAME cli.jobs_both_methods
          COMMAND sh -c "${WK} -q jobs --climate ${NS} --workable-states 3 --job-hours 240 --penalty lost-work:24 --method both --realisations 20000 --out ${CLI_OUT}/jobs && cat ${CLI_OUT}/jobs/job_duration_summary.csv && head -1 ${CLI_OUT}/jobs/job_duration_cdf.csv")
 set_tests_properties(cli.jobs_both_methods PROPERTIES PASS_REGULAR_EXPRESSION
-  "method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_downtime_h[^\n]*\nexact,382\\.0[^\n]*\nmonte-carlo,[^\n]*\nduration_h,probability_not_exceeded")
+  "method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h[^\n]*\nexact,382\\.0[^\n]*\nmonte-carlo,[^\n]*\nduration_h,probability_not_exceeded")
 
 add_test(NAME cli.jobs_progress_on_stderr_only_without_quiet
          COMMAND sh -c "${WK} jobs --climate ${NS} --workable-states 3 --job-hours 24 --out ${CLI_OUT}/jobs_progress 2>&1 >/dev/null")
@@ -49,9 +49,10 @@ workability_cli_error(inconsistent_persistence "p.csv: state 1: persistence inco
 
 # The study and limits commands (issue 3, section 5).
 add_test(NAME cli.study_default_runs_the_whole_chain
-         COMMAND sh -c "${WK} -q study ${PROJECT_SOURCE_DIR}/reports/default.toml --out ${CLI_OUT}/study && cat ${CLI_OUT}/study/study_summary.csv && head -1 ${CLI_OUT}/study/dsv-80/limiting_hs.csv ${CLI_OUT}/study/dsv-80/workability.csv")
+         COMMAND sh -c "${WK} -q study ${PROJECT_SOURCE_DIR}/reports/default.toml --out ${CLI_OUT}/study && cat ${CLI_OUT}/study/study_summary.csv ${CLI_OUT}/study/study_ranking.csv && head -1 ${CLI_OUT}/study/dsv-80/limiting_hs.csv ${CLI_OUT}/study/dsv-80/workability.csv && ls ${CLI_OUT}/study/report.html ${CLI_OUT}/study/plots/job_duration_cdf.svg")
+# The documented column order, numbers at engineering precision (durations 0.1 h, % 0.1, Hs 0.01 m).
 set_tests_properties(cli.study_default_runs_the_whole_chain PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
-  "vessel,heading_deg,workability_pct,mean_h,p50_h,p90_h[^\n]*\ndsv-80,180,[0-9.]+,[0-9.]+,[^\n]*\n.*dsv-110,90,.*heading_deg,tz_s,criterion,limiting_hs_m.*heading_deg,criterion,workability_pct")
+  "vessel,policy,heading_deg,workability_pct,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h,mean_penalty_h,job_limit_hs_m[^\n]*\ndsv-80,fixed,180\\.0,[0-9]+\\.[0-9],[0-9]+\\.[0-9],[^\n]*,[0-9]+\\.[0-9][0-9],[0-9]+\\.[0-9][0-9],[0-9]+\\.[0-9][0-9],[a-z_]+,[^\n]*\n.*dsv-110,fixed over headings,,.*\nrank,vessel,policy,objective,value_h,margin_to_next_h.*heading_deg,tz_s,criterion,limiting_hs_m.*heading_deg,criterion,workability_pct.*report.html")
 add_test(NAME cli.limits_on_a_scatter_diagram
          COMMAND sh -c "${WK} -q limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-110 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-bulk-carrier.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 180,90 --out ${CLI_OUT}/limits && grep -c . ${CLI_OUT}/limits/limiting_hs.csv && grep '^90,all' ${CLI_OUT}/limits/workability.csv")
 # 2 headings x 18 periods x (6 criteria + all) rows + header = 253 lines
@@ -70,7 +71,7 @@ workability_cli_error(bad_hydrodynamics_method "method.toml: field vessel\\[0\\]
 add_test(NAME cli.study_strip_theory_against_the_panel_method
          COMMAND sh -c "${WK} -q study ${PROJECT_SOURCE_DIR}/reports/dsv-hydrodynamics.toml --out ${CLI_OUT}/study_hydro && cat ${CLI_OUT}/study_hydro/study_summary.csv && grep -c '3-D panel method on 48 frequencies' ${CLI_OUT}/study_hydro/notes.txt")
 set_tests_properties(cli.study_strip_theory_against_the_panel_method PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
-  "dsv-80-strip,180,[0-9.]+,[^\n]*\n.*dsv-80-panel,90,[0-9.]+,[^\n]*\n1\n")
+  "dsv-80-strip,fixed,180\\.0,[0-9.]+,[^\n]*\n.*dsv-80-panel,fixed,90\\.0,[0-9.]+,[^\n]*\n.*1\n")
 workability_cli_error(missing_criteria "nowhere.toml: no such file \\(expected a criteria file here\\)" limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${BADC}/nowhere.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34)
 # limits as careful as a study (docs/formats/limits.md, "The scatter diagram's Hs labels"):
 # the Hs label convention from the data, never assumed; --gamma only with JONSWAP; one heading syntax.
@@ -149,7 +150,7 @@ if(EXISTS ${CAPYTAINE_BOX})
   add_test(NAME cli.study_with_a_capytaine_vessel
            COMMAND sh -c "${WK} -q study ${BADC}/capytaine_study.toml --out ${CLI_OUT}/study_capytaine && cat ${CLI_OUT}/study_capytaine/study_summary.csv && grep -c 'Capytaine database' ${CLI_OUT}/study_capytaine/notes.txt")
   set_tests_properties(cli.study_with_a_capytaine_vessel PROPERTIES PASS_REGULAR_EXPRESSION
-    "\nbox,180,[0-9.]+,[^\n]*\nbox,90,[0-9.]+,[^\n]*\n1\n")
+    "\nbox,fixed,180\\.0,[0-9.]+,[^\n]*\nbox,fixed,90\\.0,[0-9.]+,[^\n]*\n.*1\n")
 endif()
 
 # Hostile names: a name from a study file becomes a folder name only when it is safe.

@@ -18,7 +18,7 @@ if(EXISTS ${ERA5_FILE})
            COMMAND sh -c "${SERIES_WK} -q climate-from-series --input ${ERA5_FILE} --hs-column swh --tp-column pp1d --classes 0,0.5,1,1.5,2,2.5,3,4 --monthly --out ${SERIES_OUT}/era5 && ${SERIES_WK} -q climate --climate ${SERIES_OUT}/era5 --out ${SERIES_OUT}/era5_climate && head -4 ${SERIES_OUT}/era5_climate/climate_characteristics.csv && ${SERIES_WK} -q jobs --climate ${SERIES_OUT}/era5 --workable-states 3 --job-hours 240 --start-month 6 --method exact+replay --out ${SERIES_OUT}/era5_jobs && cat ${SERIES_OUT}/era5_jobs/job_duration_summary.csv")
   # Threshold 3 (Hs < 1.5 m): the all-months workable fraction 0.7047; June: replay over 7920 starts.
   set_tests_properties(cli.climate_from_series_era5_monthly_then_climate_and_seasonal_jobs PROPERTIES PASS_REGULAR_EXPRESSION
-    "threshold_state,workable_fraction[^\n]*\n1,[^\n]*\n2,[^\n]*\n3,0\\.704[0-9]*,[^\n]*\nstart_month,method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_downtime_h,mean_penalty_h,standard_error_h,realisations,unresolved_tail_probability\n6,exact,25[0-9.]*,[^\n]*\n6,replay,252\\.589[0-9]*,[^\n]*,7920,0\n")
+    "threshold_state,workable_fraction[^\n]*\n1,[^\n]*\n2,[^\n]*\n3,0\\.704[0-9]*,[^\n]*\nstart_month,method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h,mean_penalty_h,standard_error_h,realisations,unresolved_tail_probability\n6,exact,25[0-9.]*,[^\n]*\n6,replay,252\\.589[0-9]*,[^\n]*,7920,0\n")
 endif()
 
 set(NDBC_FILE ${SERIES_DATA}/buoy_44005_2012.dat)

@@ -195,3 +195,33 @@ TEST(Csv, HeadingGridTakesARangeOrAListInDegrees) {
   EXPECT_EQ(message("0,x"), "--headings: expected comma-separated numbers in degrees, got 'x'");
   EXPECT_EQ(message("0:1e-4:360"), "--headings: '0:1e-4:360' gives 3.6e+06 values, more than the 3600 allowed");
 }
+
+TEST(CsvPrecision, EngineeringPrecisionFollowsTheColumnsUnit) {
+  using csv::engineering_decimals;
+  EXPECT_EQ(engineering_decimals("p90_h"), 1);
+  EXPECT_EQ(engineering_decimals("workability_pct"), 1);
+  EXPECT_EQ(engineering_decimals("job_limit_hs_m"), 2);
+  EXPECT_EQ(engineering_decimals("tz_s"), 2);
+  EXPECT_EQ(engineering_decimals("heading_deg"), 1);
+  EXPECT_EQ(engineering_decimals("p90_cost"), 0);
+  EXPECT_EQ(engineering_decimals("margin_to_next_cost"), 0);
+  EXPECT_EQ(engineering_decimals("mean_interruptions"), 2);
+  EXPECT_EQ(engineering_decimals("probability_not_exceeded"), -6);
+  EXPECT_EQ(engineering_decimals("unresolved_tail_probability"), -6);
+  EXPECT_EQ(engineering_decimals("label"), std::nullopt);
+
+  csv::Writer w({"workability_pct", "limiting_hs_m", "p90_h", "probability_not_exceeded", "p90_cost", "other"},
+                csv::Precision::engineering);
+  w.cell(20.48054096).cell(1.812744141).cell(1788.0).cell(0.123456789012).cell(3756250.4).cell(1.23456789012);
+  w.end_row();
+  w.cell(-0.0001).cell(0.004).cell(0.04).cell(1e-9).cell(0.5).cell(0.0);
+  w.end_row();
+  EXPECT_EQ(w.text(),
+            "workability_pct,limiting_hs_m,p90_h,probability_not_exceeded,p90_cost,other\n"
+            "20.5,1.81,1788.0,0.123457,3756250,1.23456789\n"
+            "0.0,0.00,0.0,1e-09,0,0\n");
+  csv::Writer full({"workability_pct"});
+  full.cell(20.48054096);
+  full.end_row();
+  EXPECT_EQ(full.text(), "workability_pct\n20.48054096\n");
+}

@@ -24,9 +24,9 @@ XYChart cdf_chart() {
   c.title = "Duration of the lift";
   c.x = {"duration [h]", {}, {}};
   c.y = {"P(duration <= t) [-]", 0.0, 1.0};
-  c.series.push_back({"exact", {0, 10, 20, 30, 40}, {0, 0.3, 0.6, 0.9, 1.0}, LineStyle::step});
-  c.series.push_back({"Monte Carlo", {0, 10, 20, 30, 40}, {0, 0.32, 0.58, 0.91, 1.0}, LineStyle::dashed});
-  c.series.push_back({"replay", {5, 15, 25}, {0.1, 0.5, 0.8}, LineStyle::points});
+  c.series.push_back({"exact", {0, 10, 20, 30, 40}, {0, 0.3, 0.6, 0.9, 1.0}, LineStyle::step, std::nullopt});
+  c.series.push_back({"Monte Carlo", {0, 10, 20, 30, 40}, {0, 0.32, 0.58, 0.91, 1.0}, LineStyle::dashed, std::nullopt});
+  c.series.push_back({"replay", {5, 15, 25}, {0.1, 0.5, 0.8}, LineStyle::points, std::nullopt});
   c.horizontal_lines = {0.5, 0.9};
   return c;
 }
@@ -39,7 +39,7 @@ XYChart scatter_chart() {
   for (int tz = 4; tz <= 12; ++tz)
     for (int k = 1; k <= 8; ++k) c.bubbles.push_back({tz + 0.5, k * 0.5 - 0.25, std::exp(-std::abs(tz - 7) - k * 0.4)});
   c.bubble_label = "occurrence (area)";
-  c.series.push_back({"limiting Hs, 180 deg", {4, 6, 8, 10, 12}, {2.1, 2.6, 3.0, 2.4, 2.2}, LineStyle::line});
+  c.series.push_back({"limiting Hs, 180 deg", {4, 6, 8, 10, 12}, {2.1, 2.6, 3.0, 2.4, 2.2}, LineStyle::line, std::nullopt});
   return c;
 }
 
@@ -297,7 +297,7 @@ TEST(XYChart, NonFinitePointsAreSkippedAndBreakTheLine) {
   c.x = {"x [-]", {}, {}};
   c.y = {"y [-]", {}, {}};
   const double inf = std::numeric_limits<double>::infinity();
-  c.series.push_back({"broken", {0, 1, 2, 3, 4, 5}, {1, 2, not_a_number, 3, inf, 4}, LineStyle::line});
+  c.series.push_back({"broken", {0, 1, 2, 3, 4, 5}, {1, 2, not_a_number, 3, inf, 4}, LineStyle::line, std::nullopt});
   const std::string s = svg(c);
   expect_well_formed(s);
   for (const char* bad : {"nan", "NaN", "inf"}) EXPECT_FALSE(contains(s, bad)) << bad;
@@ -331,11 +331,11 @@ TEST(XYChart, FixedAxisRangeIsKept) {
 TEST(XYChart, EmptyOrMismatchedChartsThrow) {
   EXPECT_THROW((void)svg(XYChart{}), std::invalid_argument);
   XYChart c;
-  c.series.push_back({"no points", {}, {}, LineStyle::line});
+  c.series.push_back({"no points", {}, {}, LineStyle::line, std::nullopt});
   EXPECT_THROW((void)svg(c), std::invalid_argument);
-  c.series[0] = {"only NaN", {not_a_number, 1}, {1, not_a_number}, LineStyle::line};
+  c.series[0] = {"only NaN", {not_a_number, 1}, {1, not_a_number}, LineStyle::line, std::nullopt};
   EXPECT_THROW((void)svg(c), std::invalid_argument);
-  c.series[0] = {"mismatched", {1, 2, 3}, {1, 2}, LineStyle::line};
+  c.series[0] = {"mismatched", {1, 2, 3}, {1, 2}, LineStyle::line, std::nullopt};
   EXPECT_THROW((void)svg(c), std::invalid_argument);
   XYChart b;
   b.bubbles = {{1, 1, -1}};
@@ -502,4 +502,19 @@ TEST(Charts, InlineIntoAnXhtmlPage) {
                            svg(strip_chart()) + "</body></html>\n";
   EXPECT_EQ(xml_error(page), std::nullopt);
   EXPECT_EQ(count_elements(page, "svg"), 5u + 4u);  // each chart and the clipping viewport of all but the polar one
+}
+
+TEST(XYChart, SeriesMayShareAColourAndDifferInStyle) {
+  XYChart c;
+  c.title = "P50 and P90";
+  c.x = {"Month [-]", 1.0, 12.0};
+  c.y = {"Duration [h]", 0.0, std::nullopt};
+  c.series.push_back({"a P90", {1, 2, 3}, {3, 4, 5}, LineStyle::line, 1});
+  c.series.push_back({"a P50", {1, 2, 3}, {2, 3, 4}, LineStyle::dashed, 1});
+  const std::string svg = workability::plot::svg(c);
+  const std::string colour = workability::plot::series_colour(1);
+  std::size_t count = 0;
+  for (auto at = svg.find("stroke=\"" + colour + "\""); at != std::string::npos; at = svg.find("stroke=\"" + colour + "\"", at + 1)) ++count;
+  EXPECT_GE(count, 4u) << "two lines and two legend swatches in the one colour";
+  EXPECT_EQ(svg.find("stroke=\"" + workability::plot::series_colour(0) + "\""), std::string::npos);
 }

@@ -27,14 +27,14 @@ std::string read_text(const std::filesystem::path& p) {
   return s.str();
 }
 
-// Runs a shipped study and returns the text of its study_summary.csv.
+// Runs a shipped study and returns the text of its study_summary.csv, every digit kept.
 std::string study_summary(const std::string& study) {
   const auto spec = study::read_study((test::source_dir() / "reports" / (study + ".toml")).string());
   const auto result = study::run_study(spec, Progress{true});
   const auto out = test::temporary_folder("golden_" + study);
   std::filesystem::remove_all(out);
   OutputFolder folder(out.string());
-  report::write_study(result, folder);
+  report::write_study(result, folder, csv::Precision::full);
   folder.commit();
   return read_text(out / "study_summary.csv");
 }

@@ -10,6 +10,8 @@
 #include "climate/io/series_climate.hpp"
 #include "climate/io/series_reader.hpp"
 #include "study/run_study.hpp"
+#include "study/vessel_responses.hpp"
+#include "workability/heading_policy.hpp"
 #include "metocean_fixtures.hpp"
 #include "test_support.hpp"
 
@@ -91,4 +93,66 @@ TEST(SeriesStudy, JobsOnANora3SeriesClimateByStartMonthExactAndReplay) {
   const bool a_higher = a.limit.stop_hs_m > b.limit.stop_hs_m;
   EXPECT_EQ(a.weather.workable_fraction > b.weather.workable_fraction, a_higher);
   EXPECT_EQ(a.runs[0].mean_h < b.runs[0].mean_h, a_higher);
+}
+
+// The geographic heading policy on the NORA3 series with its wave directions (thq): the job's
+// workable steps are exactly those under the per-step limits along the relative heading, the
+// shares of relative heading sum to one, and turning the vessel's course moves the answer.
+TEST(SeriesStudy, GeographicPolicyFollowsTheWaveDirectionOfEachStep) {
+  WORKABILITY_REQUIRE_SHARED(test::nora3_file);
+  using namespace workability::climate::series;
+  SeriesReadOptions ro;
+  ro.columns.hs = "hs";
+  ro.columns.tz = "tm2";
+  ro.columns.direction = "thq";
+  const TimeSeries s = read_csv_series((test::shared_data() / test::nora3_file).string(), ro);
+  SeriesClimateOptions o;
+  o.name = "nora3-dir";
+  o.class_limits_m = {0.0, 1.0, 2.0, 3.0};
+  o.time_step_s = 7200;
+  const auto dir = test::temporary_folder("geographic_study");
+  for (const auto& [file, text] : series_climate_files(estimate_series_climate(s, o)))
+    test::write_file(dir / "climate" / file, text);
+  auto study_at = [&](double course) {
+    const auto f = test::write_file(
+        dir / fmt::format("study_{:g}.toml", course),
+        fmt::format("name = 'geo'\ncriteria = '{0}/criteria/marin-dsv.toml'\nheadings_deg = [180, 90]\n"
+                    "heading_policy = 'geographic'\nvessel_heading_deg = {1}\n"
+                    "[[vessel]]\nname = 'dsv-110'\nfolder = '{0}/vessels/dsv-110'\n"
+                    "[job]\nclimate = 'climate'\nhours = 120\n",
+                    test::source_dir().string(), course));
+    return study::run_study(study::read_study(f.string()), Progress{true});
+  };
+  const auto r = study_at(0.0);
+  const auto& v = r.vessels.front();
+  ASSERT_TRUE(v.policy.job);
+  ASSERT_FALSE(v.policy.workability) << "a scatter diagram has no directions";
+  double total = 0.0;
+  for (double x : v.policy.share) total += x;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  // The workable fraction by hand from the per-step limits, on the climate's own 2 h series:
+  // the limits at 0..180 deg as the study evaluates them, along each step's relative heading.
+  const auto& jc = *r.job_climate;
+  const auto responses = study::vessel_responses(r.spec.vessels.front(), r.spec.heading_rad, true);
+  auto set = r.criteria;
+  operability::resolve_points(set, responses.points);
+  const auto table = operability::limiting_hs(responses.raos, set, study::default_headings(), study::job_limit_periods(jc),
+                                              r.spec.limits, responses.models, responses.sea_state_raos);
+  const auto geo = operability::geographic_step_limits(table, *jc.series, 0.0, "table");
+  double valid = 0.0, workable = 0.0;
+  for (std::size_t t = 0; t < jc.series->size(); ++t) {
+    if (!jc.series->hs_m[t] || std::isnan(geo.limits.stop_hs_m[t])) continue;
+    valid += 1.0;
+    workable += *jc.series->hs_m[t] < geo.limits.stop_hs_m[t] ? 1.0 : 0.0;
+  }
+  const auto& w = v.policy.job->weather;
+  EXPECT_NEAR(w.workable_fraction, workable / valid, 1e-12);
+  EXPECT_GT(w.workable_fraction, 0.3);
+  EXPECT_LT(w.workable_fraction, 1.0);
+  // Courses 90 deg apart put the prevailing waves on other relative headings.
+  const auto east = study_at(90.0);
+  const auto& we = east.vessels.front().policy.job->weather;
+  EXPECT_NE(we.workable_fraction, w.workable_fraction);
+  EXPECT_NE(east.vessels.front().policy.share, v.policy.share);
+  EXPECT_NE(east.vessels.front().policy.job->runs.front().mean_h, v.policy.job->runs.front().mean_h);
 }
