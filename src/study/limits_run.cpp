@@ -53,10 +53,14 @@ climate::ScatterDiagram read_scatter_source(const LimitsSpec& spec, std::string&
 }  // namespace
 
 void note_energy_outside(const operability::LimitTable& t, const std::string& who, std::vector<std::string>& notes) {
+  // One line per table: the periods where more than 1 % of the energy is missed.
+  std::string list;
   for (std::size_t ip = 0; ip < t.period_s.size(); ++ip)
     if (t.energy_outside_raos[ip] > 0.01)
-      notes.push_back(fmt::format("{}: at period {} s, {:.1f} % of the wave energy lies outside the RAO frequencies "
-                                  "and is not counted in the responses", who, t.period_s[ip], 100.0 * t.energy_outside_raos[ip]));
+      list += fmt::format("{}{:.1f} % at period {:g} s", list.empty() ? "" : ", ", 100.0 * t.energy_outside_raos[ip], t.period_s[ip]);
+  if (!list.empty())
+    notes.push_back(fmt::format("{}: part of the wave energy lies outside the RAO frequencies and is not counted in the "
+                                "responses: {}", who, list));
 }
 
 std::vector<std::string> limit_method_notes(const operability::CriteriaSet& set, const std::vector<double>& heading_rad,
