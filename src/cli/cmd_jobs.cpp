@@ -11,6 +11,7 @@
 
 #include "cli/command.hpp"
 #include "climate/io/climate_reader.hpp"
+#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/output_folder.hpp"
 #include "jobs/job_runs.hpp"
@@ -27,6 +28,7 @@ struct JobsOptions {
   std::optional<double> limiting_hs, resume_limiting_hs;
   std::string limits;
   std::optional<double> heading_deg;
+  std::string precision = "engineering";
   double job_hours = 0.0;
   std::string penalty = "none";
   std::string method = "exact";
@@ -93,6 +95,7 @@ workability::jobs::JobWeather weather_for(const JobsOptions& o, const workabilit
 }
 
 void run_jobs(const JobsOptions& o, const workability::Progress& progress) {
+  const workability::csv::Precision precision = workability::csv::parse_precision(o.precision, "--precision");
   using namespace workability;
   const climate::Climate c = climate::read_climate(o.climate);
   jobs::JobRequest request;
@@ -125,7 +128,10 @@ void run_jobs(const JobsOptions& o, const workability::Progress& progress) {
   out.note(fmt::format("workable fraction at the stop limit: {:.4f}", weather.workable_fraction));
   out.note(request.start_state ? fmt::format("start: state {}", request.start_state)
                                : std::string("start: the stationary distribution of the chain (of the start month's matrix)"));
-  report::write_job_runs(runs, out, "");
+  report::write_job_runs(runs, out, "", precision);
+  if (precision == csv::Precision::engineering)
+    out.note("numbers rounded to engineering precision (durations 0.1 h, interruptions 0.01, probabilities 6 significant "
+             "digits; docs/formats/study.md, \"Precision\"); --precision full keeps every digit");
   report::note_job_runs(runs, out);
   out.commit();
   progress.say(fmt::format("jobs: report written to {}/job_duration_summary.csv", o.out));
@@ -151,6 +157,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--start-state", o->start_state, "Start in this state (1-based) instead of the stationary climate (with --workable-states)");
       sub.add_option("--start-month", o->start_month, "Start on the 1st of this month (1..12, jan..dec), a list, or 'all' (one row per month); needs monthly chains");
       sub.add_option("--out", o->out, "Output folder")->required();
+      sub.add_option("--precision", o->precision, "engineering (default: numbers rounded per column) or full (every digit)");
       return [o, &globals] { run_jobs(*o, globals.progress()); };
     });
 

@@ -21,11 +21,13 @@ struct LimitsOptions {
   std::optional<std::string> hs_labels;
   std::optional<double> gamma;
   std::string headings = "90:30:180";
+  std::string precision = "engineering";
 };
 
 void run(const LimitsOptions& o, const workability::Progress& progress) {
   using namespace workability;
   if (o.raos.empty() == o.vessel.empty()) throw InputError("--raos/--vessel", "", "give exactly one of --raos FILE or --vessel DIR");
+  const csv::Precision precision = csv::parse_precision(o.precision, "--precision");
   study::LimitsSpec spec;
   spec.vessel.source = o.raos.empty() ? study::VesselSource::vessel_folder : study::VesselSource::raos_csv;
   spec.vessel.path = o.raos.empty() ? o.vessel : o.raos;
@@ -41,8 +43,11 @@ void run(const LimitsOptions& o, const workability::Progress& progress) {
   const study::LimitsResult r = study::run_limits(spec, progress);
   OutputFolder out(o.out);
   for (const auto& n : r.notes) out.note(n);
-  out.add("limiting_hs.csv", report::limiting_hs_csv(r.table));
-  out.add("workability.csv", report::workability_csv(r.table, r.workability));
+  out.add("limiting_hs.csv", report::limiting_hs_csv(r.table, precision));
+  out.add("workability.csv", report::workability_csv(r.table, r.workability, precision));
+  if (precision == csv::Precision::engineering)
+    out.note("numbers rounded to engineering precision (Hs 0.01 m, periods 0.01 s, percentages 0.1 %; docs/formats/study.md, "
+             "\"Precision\"); --precision full keeps every digit");
   out.commit();
   progress.say(fmt::format("limits: written to {}/limiting_hs.csv and workability.csv", o.out));
 }
@@ -67,6 +72,7 @@ const bool registered = workability::cli::register_command(
                      "Wave headings relative to the bow [deg] (180 head seas): H,H,... or FROM:STEP:TO, default 90:30:180 "
                      "(docs/formats.md, \"Heading lists\")");
       sub.add_option("--out", o->out, "Output folder")->required();
+      sub.add_option("--precision", o->precision, "engineering (default: numbers rounded per column) or full (every digit)");
       return [o, &globals] { run(*o, globals.progress()); };
     });
 

@@ -22,12 +22,11 @@ struct StudyOptions {
 void run(const StudyOptions& o, const workability::Progress& progress) {
   using namespace workability;
   const auto t0 = std::chrono::steady_clock::now();
-  if (o.precision != "engineering" && o.precision != "full")
-    throw InputError("--precision", "", "expected engineering or full, got '" + o.precision + "'");
+  const csv::Precision precision = csv::parse_precision(o.precision, "--precision");
   const study::StudySpec spec = study::read_study(o.file);
   const study::StudyResult result = study::run_study(spec, progress);
   OutputFolder out(o.out.empty() ? spec.default_out : o.out);
-  report::write_study(result, out, o.precision == "full" ? csv::Precision::full : csv::Precision::engineering);
+  report::write_study(result, out, precision);
   out.commit();
   progress.say(fmt::format("study: {} finished in {:.1f} s; report written to {}/study_summary.csv", spec.name,
                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out.folder()));

@@ -214,6 +214,12 @@ std::string format_with_decimals(double value, std::optional<int> decimals) {
 
 }  // namespace
 
+Precision parse_precision(std::string_view text, const std::string& field) {
+  if (text == "engineering") return Precision::engineering;
+  if (text == "full") return Precision::full;
+  throw InputError(field, "", "expected engineering or full, got '" + std::string(text) + "'");
+}
+
 std::optional<int> engineering_decimals(std::string_view c) {
   auto contains = [&](std::string_view part) { return c.find(part) != std::string_view::npos; };
   auto ends = [&](std::string_view suffix) { return c.size() >= suffix.size() && c.substr(c.size() - suffix.size()) == suffix; };

@@ -79,6 +79,8 @@ inline constexpr std::size_t max_heading_count = 3600;
 /// How numbers are written: every digit (10 significant, for other programs), or rounded to the
 /// engineering precision of their column (docs/formats/study.md, "Precision"), for reading.
 enum class Precision { full, engineering };
+/// "engineering" or "full"; InputError(field) otherwise.
+[[nodiscard]] Precision parse_precision(std::string_view text, const std::string& field);
 
 /// The engineering precision of a column, from its name's unit suffix: "h" 0.1, "pct" 0.1, "m"
 /// 0.01, "s" 0.01, "deg" 0.1, costs ("cost" in the name) 1, "interruptions" 0.01, "utilisation"

@@ -33,6 +33,16 @@ std::string amount(double x) {
 std::string hours(double h) { return fmt::format("{:.1f}", h); }
 std::string percent(double fraction) { return fmt::format("{:.1f}", 100.0 * fraction); }
 
+std::string objective_words(study::RankBy by) {
+  switch (by) {
+    case study::RankBy::mean_duration: return "mean duration";
+    case study::RankBy::p90_duration: return "P90 duration";
+    case study::RankBy::mean_cost: return "mean cost";
+    case study::RankBy::p90_cost: return "P90 cost";
+  }
+  return "?";
+}
+
 std::string month_label(unsigned m) { return m == 0 ? std::string("any") : std::string(month_names[m - 1]); }
 
 std::string vessel_label(const study::VesselResult& v, std::size_t heading_count) {
@@ -221,7 +231,7 @@ std::string verdict(const study::StudyResult& r, const std::vector<study::Ranked
       w.second = r.vessels[ranking[k + 1].vessel].name;
     }
   }
-  const std::string objective = study::to_string(r.spec.rank_by);
+  const std::string objective = objective_words(r.spec.rank_by);
   std::string s;
   for (std::size_t v = 0; v < wins.size(); ++v) {
     const Wins& w = wins[v];
@@ -465,7 +475,8 @@ std::string study_html(const study::StudyResult& r, const std::vector<study::Ran
   if (!r.spec.description.empty()) s += "<p>" + xml_escape(r.spec.description) + "</p>\n";
   if (!ranking.empty()) {
     s += "<h2>The answer</h2>\n" + verdict(r, ranking) + ranking_table(r, ranking);
-    s += "<p>" + xml_escape(fmt::format("Ranked by {} under each vessel's heading policy.", study::to_string(r.spec.rank_by))) + "</p>\n";
+    s += "<p>" + xml_escape(fmt::format("Ranked by {} under each vessel's heading policy (rank_by = \"{}\").",
+                                        objective_words(r.spec.rank_by), study::to_string(r.spec.rank_by))) + "</p>\n";
   }
   bool any_workability = false;
   for (const auto& v : r.vessels) any_workability = any_workability || !v.workability.empty();

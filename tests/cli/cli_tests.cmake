@@ -1,4 +1,4 @@
-# Command-line tests of the climate and jobs commands (issue 2, section 4): good runs write the
+# Command-line tests of the climate and jobs commands: good runs write the
 # contracted columns, bad input exits 2 with one line and no output folder.
 set(WK $<TARGET_FILE:workability>)
 set(NS ${PROJECT_SOURCE_DIR}/climates/northsea-marin1986)
@@ -13,7 +13,7 @@ set_tests_properties(cli.climate_writes_characteristics PROPERTIES PASS_REGULAR_
 add_test(NAME cli.jobs_both_methods
          COMMAND sh -c "${WK} -q jobs --climate ${NS} --workable-states 3 --job-hours 240 --penalty lost-work:24 --method both --realisations 20000 --out ${CLI_OUT}/jobs && cat ${CLI_OUT}/jobs/job_duration_summary.csv && head -1 ${CLI_OUT}/jobs/job_duration_cdf.csv")
 set_tests_properties(cli.jobs_both_methods PROPERTIES PASS_REGULAR_EXPRESSION
-  "method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h[^\n]*\nexact,382\\.0[^\n]*\nmonte-carlo,[^\n]*\nduration_h,probability_not_exceeded")
+  "method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h[^\n]*\nexact,382\\.1,[0-9]+\\.[0-9],[^\n]*\nmonte-carlo,[^\n]*\nduration_h,probability_not_exceeded")
 
 add_test(NAME cli.jobs_progress_on_stderr_only_without_quiet
          COMMAND sh -c "${WK} jobs --climate ${NS} --workable-states 3 --job-hours 24 --out ${CLI_OUT}/jobs_progress 2>&1 >/dev/null")
@@ -47,16 +47,16 @@ workability_cli_error(row_sum "m.csv: row 1 \\(from state 1\\): probabilities su
 workability_cli_error(negative_probability "m.csv: row 1 \\(from state 1\\), column 1: probability 1.2 is outside" climate --climate ${BAD}/negative)
 workability_cli_error(inconsistent_persistence "p.csv: state 1: persistence inconsistent" climate --climate ${BAD}/persistence)
 
-# The study and limits commands (issue 3, section 5).
+# The study and limits commands.
 add_test(NAME cli.study_default_runs_the_whole_chain
          COMMAND sh -c "${WK} -q study ${PROJECT_SOURCE_DIR}/reports/default.toml --out ${CLI_OUT}/study && cat ${CLI_OUT}/study/study_summary.csv ${CLI_OUT}/study/study_ranking.csv && head -1 ${CLI_OUT}/study/dsv-80/limiting_hs.csv ${CLI_OUT}/study/dsv-80/workability.csv && ls ${CLI_OUT}/study/report.html ${CLI_OUT}/study/plots/job_duration_cdf.svg")
 # The documented column order, numbers at engineering precision (durations 0.1 h, % 0.1, Hs 0.01 m).
 set_tests_properties(cli.study_default_runs_the_whole_chain PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION
   "vessel,policy,heading_deg,workability_pct,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h,mean_penalty_h,job_limit_hs_m[^\n]*\ndsv-80,fixed,180\\.0,[0-9]+\\.[0-9],[0-9]+\\.[0-9],[^\n]*,[0-9]+\\.[0-9][0-9],[0-9]+\\.[0-9][0-9],[0-9]+\\.[0-9][0-9],[a-z_]+,[^\n]*\n.*dsv-110,fixed over headings,,.*\nrank,vessel,policy,objective,value_h,margin_to_next_h.*heading_deg,tz_s,criterion,limiting_hs_m.*heading_deg,criterion,workability_pct.*report.html")
 add_test(NAME cli.limits_on_a_scatter_diagram
-         COMMAND sh -c "${WK} -q limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-110 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-bulk-carrier.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 180,90 --out ${CLI_OUT}/limits && grep -c . ${CLI_OUT}/limits/limiting_hs.csv && grep '^90,all' ${CLI_OUT}/limits/workability.csv")
+         COMMAND sh -c "${WK} -q limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-110 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-bulk-carrier.toml --scatter ${PROJECT_SOURCE_DIR}/climates/northatlantic-iacs-rec34 --headings 180,90 --out ${CLI_OUT}/limits && grep -c . ${CLI_OUT}/limits/limiting_hs.csv && grep '^90.0,all' ${CLI_OUT}/limits/workability.csv")
 # 2 headings x 18 periods x (6 criteria + all) rows + header = 253 lines
-set_tests_properties(cli.limits_on_a_scatter_diagram PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "^253\n90,all,[0-9.]+,ok")
+set_tests_properties(cli.limits_on_a_scatter_diagram PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "^253\n90\\.0,all,[0-9]+\\.[0-9],ok")
 
 set(BADC ${CMAKE_BINARY_DIR}/cli_bad_criteria)
 file(WRITE ${BADC}/unit.toml "operation='x'\n[[criterion]]\nname='roll'\nresponse='roll'\nstatistic='mpm-n'\nstop=6\nunit='m'\n")
@@ -88,7 +88,7 @@ workability_cli_error(limits_heading_twice "--headings: heading 90 deg is given 
 add_test(NAME cli.limits_heading_range_on_a_stated_csv
          COMMAND sh -c "${WK} -q limits ${LIMITS_V_SH} --scatter ${PROJECT_SOURCE_DIR}/climates/northsea-nora3-2000/scatter.csv --headings 90:45:180 --out ${CLI_OUT}/limits_range && cut -d, -f1 ${CLI_OUT}/limits_range/limiting_hs.csv | uniq | tr '\\n' ' ' && echo && grep -c 'of the wave energy lies outside the RAO frequencies' ${CLI_OUT}/limits_range/notes.txt && grep -e '^headings' -e '^spectrum' -e '^criterion roll' ${CLI_OUT}/limits_range/notes.txt")
 set_tests_properties(cli.limits_heading_range_on_a_stated_csv PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
-  "^heading_deg 90 135 180 \n[1-9][0-9]*\nheadings 90, 135, 180 deg relative to the bow \\(180 head seas\\). RAOs interpolated linearly between their headings, never extrapolated\nspectrum pierson-moskowitz on the scatter's tz classes. long-crested \\(no spreading\\)\ncriterion roll: statistic mpm-n \\(most probable maximum in N = 1000 oscillations\\)\n$")
+  "^heading_deg 90\\.0 135\\.0 180\\.0 \n[1-9][0-9]*\nheadings 90, 135, 180 deg relative to the bow \\(180 head seas\\). RAOs interpolated linearly between their headings, never extrapolated\nspectrum pierson-moskowitz on the scatter's tz classes. long-crested \\(no spreading\\)\ncriterion roll: statistic mpm-n \\(most probable maximum in N = 1000 oscillations\\)\n$")
 # The same heading syntax in raos and moonpool (docs/formats.md, "Heading lists").
 add_test(NAME cli.raos_heading_range
          COMMAND sh -c "${WK} -q raos --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --headings 90:45:180 --out ${CLI_OUT}/raos_range && grep -v '^#' ${CLI_OUT}/raos_range/raos.csv | cut -d, -f3 | sort -un | tr '\\n' ' ' && echo end")
@@ -103,7 +103,7 @@ set_tests_properties(cli.limits_jonswap_gamma_in_the_notes PROPERTIES TIMEOUT 30
 # Jobs at a limiting Hs (docs/method.md, "Job limits"): on a class edge the chain's own answer;
 # between edges, with a resume limit, by both methods.
 add_test(NAME cli.jobs_at_a_limit_on_a_class_edge_equals_the_states_answer
-         COMMAND sh -c "${WK} -q jobs --climate ${NS} --workable-states 2 --job-hours 240 --out ${CLI_OUT}/jobs_states2 && ${WK} -q jobs --climate ${NS} --limiting-hs 2 --job-hours 240 --out ${CLI_OUT}/jobs_limit2 && cat ${CLI_OUT}/jobs_states2/job_duration_summary.csv ${CLI_OUT}/jobs_limit2/job_duration_summary.csv")
+         COMMAND sh -c "${WK} -q jobs --climate ${NS} --workable-states 2 --job-hours 240 --precision full --out ${CLI_OUT}/jobs_states2 && ${WK} -q jobs --climate ${NS} --limiting-hs 2 --job-hours 240 --precision full --out ${CLI_OUT}/jobs_limit2 && cat ${CLI_OUT}/jobs_states2/job_duration_summary.csv ${CLI_OUT}/jobs_limit2/job_duration_summary.csv")
 set_tests_properties(cli.jobs_at_a_limit_on_a_class_edge_equals_the_states_answer PROPERTIES PASS_REGULAR_EXPRESSION
   "\nexact,432\\.360158[^\n]*\nmethod,[^\n]*\nexact,432\\.360158")
 add_test(NAME cli.jobs_between_class_edges_with_a_resume_limit

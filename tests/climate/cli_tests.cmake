@@ -1,4 +1,4 @@
-# Command-line tests of climate-from-series and the seasonal / replay variants of jobs (issue 6).
+# Command-line tests of climate-from-series and the seasonal / replay variants of jobs.
 # Good runs on the shared metocean files when they are present; bad input exits 2 with one
 # line and leaves no output folder (tests/cli/expect_error.sh).
 set(SERIES_WK $<TARGET_FILE:workability>)
@@ -15,7 +15,7 @@ set(ERA5_FILE ${SERIES_DATA}/ERA5_lon109.94_lat15.51_20000101_20101231.csv)
 if(EXISTS ${ERA5_FILE})
   # The folder written is accepted by climate and by jobs, with a start month and a replay.
   add_test(NAME cli.climate_from_series_era5_monthly_then_climate_and_seasonal_jobs
-           COMMAND sh -c "${SERIES_WK} -q climate-from-series --input ${ERA5_FILE} --hs-column swh --tp-column pp1d --classes 0,0.5,1,1.5,2,2.5,3,4 --monthly --out ${SERIES_OUT}/era5 && ${SERIES_WK} -q climate --climate ${SERIES_OUT}/era5 --out ${SERIES_OUT}/era5_climate && head -4 ${SERIES_OUT}/era5_climate/climate_characteristics.csv && ${SERIES_WK} -q jobs --climate ${SERIES_OUT}/era5 --workable-states 3 --job-hours 240 --start-month 6 --method exact+replay --out ${SERIES_OUT}/era5_jobs && cat ${SERIES_OUT}/era5_jobs/job_duration_summary.csv")
+           COMMAND sh -c "${SERIES_WK} -q climate-from-series --input ${ERA5_FILE} --hs-column swh --tp-column pp1d --classes 0,0.5,1,1.5,2,2.5,3,4 --monthly --out ${SERIES_OUT}/era5 && ${SERIES_WK} -q climate --climate ${SERIES_OUT}/era5 --out ${SERIES_OUT}/era5_climate && head -4 ${SERIES_OUT}/era5_climate/climate_characteristics.csv && ${SERIES_WK} -q jobs --climate ${SERIES_OUT}/era5 --workable-states 3 --job-hours 240 --start-month 6 --method exact+replay --precision full --out ${SERIES_OUT}/era5_jobs && cat ${SERIES_OUT}/era5_jobs/job_duration_summary.csv")
   # Threshold 3 (Hs < 1.5 m): the all-months workable fraction 0.7047; June: replay over 7920 starts.
   set_tests_properties(cli.climate_from_series_era5_monthly_then_climate_and_seasonal_jobs PROPERTIES PASS_REGULAR_EXPRESSION
     "threshold_state,workable_fraction[^\n]*\n1,[^\n]*\n2,[^\n]*\n3,0\\.704[0-9]*,[^\n]*\nstart_month,method,mean_h,std_h,p10_h,p50_h,p90_h,mean_interruptions,mean_waiting_h,mean_penalty_h,standard_error_h,realisations,unresolved_tail_probability\n6,exact,25[0-9.]*,[^\n]*\n6,replay,252\\.589[0-9]*,[^\n]*,7920,0\n")

@@ -229,7 +229,7 @@ TEST(PanelMethod, BoxBargeCoefficientsAndExcitationAgreeWithCapytaine) {
   WORKABILITY_REQUIRE_SHARED("hydro/capytaine-box-barge/box_AB.csv");
   const Reference ref = read_reference();
   const HydroDB& db = box_panel_database();
-  // Issue 4's bands: heave and pitch added mass and damping within 15 % over 0.3-1.2 rad/s.
+  // The validation bands: heave and pitch added mass and damping within 15 % over 0.3-1.2 rad/s.
   // Surge, sway, roll and yaw are reported and held to what the mesh gives.
   std::map<std::string, double> worst;
   const std::map<std::string, std::pair<int, double>> bound{{"A11", {0, 0.05}}, {"A22", {1, 0.06}}, {"A33", {2, 0.05}},

@@ -113,7 +113,7 @@ double worst(const HydroDB& db, const Reference& ref, bool damping, int i, doubl
 }
 
 TEST(StripTheory, BoxBargeCoefficientsAgainstCapytaine) {
-  // Issue 4 asks for 15 % over 0.3-1.2 rad/s. Strip theory meets it for heave added mass
+  // The validation band is 15 % over 0.3-1.2 rad/s. Strip theory meets it for heave added mass
   // above 0.6 rad/s and for roll added inertia everywhere; at long waves (kL < 5) and for
   // pitch at short waves the blunt-ended box is outside it (docs/validation/
   // strip_theory_box_barge.md). The bounds below are the measured worst cases rounded up,

@@ -1,4 +1,4 @@
-# Command-line tests of `workability raos` (issue 4, section 2): a good run on the WAMIT tanker
+# Command-line tests of `workability raos`: a good run on the WAMIT tanker
 # and the Capytaine box barge (when ../shared is present), and bad input that must exit 2 with
 # one line and leave no output folder.
 set(RAOS_WK $<TARGET_FILE:workability>)
@@ -35,7 +35,7 @@ add_test(NAME cli.error_raos_bad_headings
          COMMAND ${RAOS_EXPECT_ERROR} "--headings: expected comma-separated numbers in degrees, got 'x'" ${RAOS_OUT}/error_headings --
                  ${RAOS_WK} raos --capytaine ${CMAKE_BINARY_DIR}/cli_test_input/raos/not_netcdf.nc --headings 0,x --out ${RAOS_OUT}/error_headings)
 
-# ---- `workability roll-damping` (issue 5, section 1; helper "roll") ------------------------------
+# ---- `workability roll-damping` ------------------------------
 set(ROLL_WK $<TARGET_FILE:workability>)
 set(ROLL_OUT ${CMAKE_BINARY_DIR}/cli_test_output/roll_damping)
 set(ROLL_EXPECT_ERROR ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_error.sh)

@@ -105,7 +105,7 @@ std::string validation_rows(const std::string& name) {
 
 }  // namespace
 
-// Done means of issue 4: amplitude within 1 % and phase within 2 deg wherever |RAO| > 5 % of
+// The WAMIT check: amplitude within 1 % and phase within 2 deg wherever |RAO| > 5 % of
 // that DOF's peak, all 19 directions. Met for every period up to 134 s; at the two longest
 // periods (148 s, 164 s) the surge phase differs by up to 2.7 deg. That residual is in the
 // reference data, not in the solver: tanker.4 was not solved with the tanker.3 excitation (see

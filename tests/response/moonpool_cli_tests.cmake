@@ -1,4 +1,4 @@
-# Command-line tests of `workability moonpool` (issue 7). Included from cli_tests.cmake of this
+# Command-line tests of `workability moonpool`. Included from cli_tests.cmake of this
 # folder (one include line); bad input exits 2 with one line and leaves no output folder.
 set(MP_WK $<TARGET_FILE:workability>)
 set(MP_OUT ${CMAKE_BINARY_DIR}/cli_test_output/moonpool)

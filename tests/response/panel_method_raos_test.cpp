@@ -1,6 +1,6 @@
 // The 3-D panel method (hydro/panel/panel_method.hpp) through the equations of motion: the
 // box barge against the Capytaine database, both solved with the same mass and hydrostatics
-// (issue 4's RAO and coefficient bands, written to docs/validation/panel_method_box_barge.csv,
+// (the RAO and coefficient bands of docs/validation/panel_method_box_barge.md, written to docs/validation/panel_method_box_barge.csv,
 // with strip theory beside it), and the long-wave limits.
 #include <cmath>
 #include <cstdio>
@@ -95,7 +95,7 @@ TEST(PanelMethodRaos, BoxBargeAgreesWithTheCapytaineDatabase) {
   std::printf("RAOs, worst |panel / ref - 1|: heave head %.4f, heave beam %.4f, pitch head %.4f; "
               "worst |panel - ref| / peak: %.4f, %.4f, %.4f\n",
               rel[0], rel[1], rel[2], of_peak[0], of_peak[1], of_peak[2]);
-  // Issue 4: coefficients within 15 %, RAOs within 10 %.
+  // The validation bands: coefficients within 15 %, RAOs within 10 %.
   for (const double c : coef) EXPECT_LT(c, 0.15);
   EXPECT_LT(rel[1], 0.10);       // heave, beam seas, pointwise
   EXPECT_LT(of_peak[0], 0.10);   // heave, head seas: pointwise is meaningless at its zero near 0.8 rad/s

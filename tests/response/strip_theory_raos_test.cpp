@@ -97,7 +97,7 @@ TEST(StripTheoryRaos, BoxBargeAgreesWithTheCapytaineDatabase) {
               "worst |s - r| / peak: %.3f, %.3f, %.3f\n",
               rel_heave_head, rel_heave_beam, rel_pitch, pk_heave_head, pk_heave_beam, pk_pitch);
   test::check_or_update_validation_table("strip_theory_box_barge.csv", out.text());
-  // Issue 4: within 10 %. Met for heave in beam seas pointwise (measured 0.090), for heave
+  // The validation band: within 10 %. Met for heave in beam seas pointwise (measured 0.090), for heave
   // in head seas as a fraction of the peak (0.081); pitch in head seas is outside it (measured bound below; see
   // docs/validation/strip_theory_box_barge.md).
   EXPECT_LT(rel_heave_beam, 0.10);

@@ -12,7 +12,7 @@ using namespace workability;
 using namespace workability::waves;
 
 namespace {
-// The tolerance on m0 = Hs^2/16 (default grid, trapezoid rule).
+// The tolerance asked on m0 = Hs^2/16 (default grid, trapezoid rule).
 constexpr double m0_tolerance = 0.005;
 
 Spectrum jonswap(double hs, double tp, double gamma) {
