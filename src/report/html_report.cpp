@@ -387,7 +387,7 @@ std::string assumptions(const study::StudyResult& r) {
     }
   if (worst > 0.01)
     items.push_back(fmt::format("Wave energy outside the RAO frequencies is not counted in the responses: more than 1 % of "
-                                "it at periods up to {:g} s, {:.0f} % at {:g} s (notes below, per vessel).",
+                                "it at periods up to {:.1f} s, {:.0f} % at {:g} s (notes below, per vessel).",
                                 above_one_below, 100.0 * worst, worst_period));
   else
     items.push_back("The RAO frequencies hold at least 99 % of the wave energy at every period evaluated.");
@@ -395,12 +395,31 @@ std::string assumptions(const study::StudyResult& r) {
   for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih)
     headings += fmt::format("{}{:g} deg (weight {:.2f})", ih ? ", " : "", to_degrees(spec.heading_rad[ih]), spec.heading_weight[ih]);
   items.push_back("Relative wave headings (180 deg head seas): " + headings + ".");
+  // How the heading is held during the job, per vessel (docs/method.md, "Heading policy").
+  for (const auto& v : r.vessels) {
+    std::string how;
+    switch (v.policy.policy) {
+      case operability::HeadingPolicy::fixed:
+        how = spec.heading_rad.size() == 1
+                  ? "kept at the one heading for the whole job"
+                  : "kept at one heading for the whole job; the policy row draws that heading at the start from the weights";
+        break;
+      case operability::HeadingPolicy::best:
+        how = "turns to whichever of the headings allows work (the envelope of their limits); turning takes no time";
+        break;
+      case operability::HeadingPolicy::geographic:
+        how = fmt::format("holds {:g} deg true over ground; each step's relative heading follows its wave direction",
+                          v.policy.vessel_heading_deg_true.value_or(0.0));
+        break;
+    }
+    items.push_back(fmt::format("Heading policy of {}: {}: {}.", v.name, policy_label(v.policy, spec.heading_rad.size()), how));
+  }
   if (r.scatter_climate)
     items.push_back(fmt::format("Workability on the scatter diagram of {} ({}); a cell is workable only when its whole Hs "
                                 "class lies under the limiting Hs at its Tz.", r.scatter_climate->name, r.scatter_climate->description));
   if (r.job_climate) {
     const auto& c = r.job_climate->climate;
-    items.push_back(fmt::format("Job durations on {} ({}), {:g} h steps.", c.name, c.description, c.chain->time_step_h));
+    items.push_back(fmt::format("Job durations on {} ({}); time step {:g} h.", c.name, c.description, c.chain->time_step_h));
     if (r.scatter_climate && r.scatter_climate->folder != c.folder)
       items.push_back("<strong>Warning:</strong> workability and job durations come from two different climates, possibly two "
                       "different sites, so the two need not agree.");

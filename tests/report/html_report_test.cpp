@@ -101,6 +101,7 @@ TEST(HtmlReport, ThePageAndEveryChartAreWellFormedAndEveryChartHasItsData) {
   EXPECT_NE(html.find("restart-delay of 24 h per interruption"), std::string::npos);
   EXPECT_NE(html.find("northsea-nora3-2000"), std::string::npos);
   EXPECT_NE(html.find("monthly rows are the all-months row"), std::string::npos);
+  EXPECT_NE(html.find("Heading policy of dsv-110: best: turns to whichever of the headings allows work"), std::string::npos);
 }
 
 TEST(HtmlReport, TheRankingOrdersTheVesselsByTheirP90CostAndTheBestPolicyBeatsEveryHeading) {
