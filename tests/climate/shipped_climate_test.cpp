@@ -30,13 +30,6 @@ const char* const nora3_file = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000
 
 std::filesystem::path shipped_folder() { return test::source_dir() / "climates" / "northsea-nora3-2000"; }
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -87,7 +80,7 @@ void expect_same_table(const std::string& name, const std::string& shipped, cons
 
 TEST(ShippedClimate, NorthSeaNora3RegeneratesCellByCellFromTheSharedSeries) {
   WORKABILITY_REQUIRE_SHARED(nora3_file);
-  const std::string script = read_text(test::source_dir() / "scripts" / "derive_northsea_nora3.sh");
+  const std::string script = test::read_file(test::source_dir() / "scripts" / "derive_northsea_nora3.sh");
   for (const auto& [k, v] : script_options) EXPECT_NE(script.find(k + " " + v), std::string::npos) << "script lacks " << k << " " << v;
   for (const char* flag : {"--monthly", "--no-series", nora3_file}) EXPECT_NE(script.find(flag), std::string::npos) << flag;
 
@@ -126,7 +119,7 @@ TEST(ShippedClimate, NorthSeaNora3RegeneratesCellByCellFromTheSharedSeries) {
 
   for (const auto& [name, text] : files) {
     if (!std::filesystem::exists(shipped_folder() / name)) continue;
-    const std::string shipped = read_text(shipped_folder() / name);
+    const std::string shipped = test::read_file(shipped_folder() / name);
     if (name != "climate.toml") {
       expect_same_table(name, shipped, text);
       continue;
@@ -150,7 +143,7 @@ TEST(ShippedClimate, NorthSeaNora3RegeneratesCellByCellFromTheSharedSeries) {
     }
   }
   // notes.txt: the derivation's notes (pooled monthly rows among them), in order.
-  EXPECT_EQ(lines_of(read_text(shipped_folder() / "notes.txt")), estimate.notes);
+  EXPECT_EQ(lines_of(test::read_file(shipped_folder() / "notes.txt")), estimate.notes);
 }
 
 TEST(ShippedClimate, NorthSeaNora3IsStudyReadyWithoutTheSeries) {

@@ -18,13 +18,6 @@ using namespace workability;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct Tender {
   study::StudyResult result;
   std::filesystem::path out;
@@ -59,7 +52,7 @@ std::vector<std::string> charts_in(const std::string& html) {
 
 TEST(HtmlReport, ThePageAndEveryChartAreWellFormedAndEveryChartHasItsData) {
   const auto& t = tender();
-  const std::string html = read_text(t.out / "report.html");
+  const std::string html = test::read_file(t.out / "report.html");
   const auto error = test::xml_error(html);
   ASSERT_FALSE(error) << *error;
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -75,7 +68,7 @@ TEST(HtmlReport, ThePageAndEveryChartAreWellFormedAndEveryChartHasItsData) {
     const auto e = test::xml_error(charts[i]);
     ASSERT_FALSE(e) << *e;
     EXPECT_NE(html.find(plots[i].svg), std::string::npos) << "the inline chart is the standalone one";
-    const std::string file = read_text(t.out / "plots" / plots[i].file);
+    const std::string file = test::read_file(t.out / "plots" / plots[i].file);
     EXPECT_FALSE(test::xml_error(file)) << "standalone file";
     EXPECT_NE(file.find(plots[i].svg), std::string::npos);
     // Data: the marks inside the plot area (the nested viewport of an XY chart or a strip; the
@@ -129,7 +122,7 @@ TEST(HtmlReport, TheRankingOrdersTheVesselsByTheirP90CostAndTheBestPolicyBeatsEv
     // Costs by Monte Carlo (standby below the day rate, with a penalty and a cost per interruption).
     ASSERT_EQ(best.costs.size(), best.runs.size());
     EXPECT_EQ(best.costs.front().method, "monte-carlo");
-    const std::string csv = read_text(t.out / "study_ranking.csv");
+    const std::string csv = test::read_file(t.out / "study_ranking.csv");
     EXPECT_NE(csv.find("start_month,rank,vessel,policy,objective,value_cost"), std::string::npos);
   }
 }

@@ -20,13 +20,6 @@ using namespace workability;
 
 namespace {
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Runs a shipped study and returns the text of its study_summary.csv, every digit kept.
 std::string study_summary(const std::string& study) {
   const auto spec = study::read_study((test::source_dir() / "reports" / (study + ".toml")).string());
@@ -36,7 +29,7 @@ std::string study_summary(const std::string& study) {
   OutputFolder folder(out.string());
   report::write_study(result, folder, csv::Precision::full);
   folder.commit();
-  return read_text(out / "study_summary.csv");
+  return test::read_file(out / "study_summary.csv");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -25,6 +26,13 @@ std::filesystem::path write_file(const std::filesystem::path& path, const std::s
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
   return path;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 std::string input_error_message(const std::function<void()>& f) {

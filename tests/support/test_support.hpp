@@ -18,6 +18,9 @@ namespace workability::test {
 /// Writes text to a file (creating folders) and returns its path.
 std::filesystem::path write_file(const std::filesystem::path& path, const std::string& text);
 
+/// The whole text of a file ("" when it cannot be read).
+[[nodiscard]] std::string read_file(const std::filesystem::path& path);
+
 /// What the InputError thrown by f says (its one line), or "(no InputError)" if f throws none.
 [[nodiscard]] std::string input_error_message(const std::function<void()>& f);
 
