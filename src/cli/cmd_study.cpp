@@ -28,7 +28,7 @@ void run(const StudyOptions& o, const workability::Progress& progress) {
   OutputFolder out(o.out.empty() ? spec.default_out : o.out);
   report::write_study(result, out, precision);
   out.commit();
-  progress.say(fmt::format("study: {} finished in {:.1f} s; report written to {}/study_summary.csv", spec.name,
+  progress.say(fmt::format("study: {} finished in {:.1f} s; report written to {}/report.html (tables: study_ranking.csv, study_summary.csv)", spec.name,
                            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out.folder()));
 }
 
