@@ -10,6 +10,7 @@
 #include "plot/charts.hpp"
 #include "report/job_report.hpp"
 #include "report/study_report.hpp"
+#include "waves/statistics.hpp"
 
 namespace workability::report {
 
@@ -188,16 +189,13 @@ std::optional<Plot> governing_plot(const study::VesselResult& v) {
 
 // --- the page ---
 
-// "180:17.9%;135:80.5%" as "180°: 17.9 %, 135°: 80.5 %".
-std::string pretty_share(std::string s) {
-  std::string out;
-  for (char ch : s) {
-    if (ch == ':') out += "\u00b0: ";
-    else if (ch == '%') out += " %";
-    else if (ch == ';') out += ", ";
-    else out += ch;
-  }
-  return out;
+// Which heading governed how often, for reading: "180°: 17.9 %, 135°: 80.5 %" (headings with a
+// share only, as heading_share_text for the CSV).
+std::string share_words(const study::PolicyResult& p) {
+  std::string s;
+  for (std::size_t i = 0; i < p.share.size(); ++i)
+    if (p.share[i] > 0.0) s += fmt::format("{}{:g}\u00b0: {:.1f} %", s.empty() ? "" : ", ", p.share_heading_deg[i], 100.0 * p.share[i]);
+  return s;
 }
 
 std::string cell(const std::string& text) { return "<td>" + xml_escape(text) + "</td>"; }
@@ -268,28 +266,18 @@ std::string verdict(const study::StudyResult& r, const std::vector<study::Ranked
   }
   if (cost) {
     // The same start months by P90 duration: a faster vessel may still cost more.
+    const auto by_duration = study::rank_vessels(r, study::RankBy::p90_duration);
     std::size_t agree = 0, total = 0;
     std::string fastest;
-    std::vector<unsigned> months = r.spec.job.start_months;
-    if (months.empty()) months = {0};
-    for (unsigned m : months) {
-      double best = INFINITY;
-      std::size_t bv = 0, cheapest = 0;
-      bool have = false;
+    for (std::size_t k = 0; k < by_duration.size(); ++k) {
+      const auto& quickest = by_duration[k];
+      if (k > 0 && by_duration[k - 1].start_month == quickest.start_month) continue;  // the month's first is its quickest
+      std::size_t cheapest = 0;
       for (const auto& x : ranking)
-        if (x.start_month == m && x.rank == 1) cheapest = x.vessel;
-      for (std::size_t v = 0; v < r.vessels.size(); ++v) {
-        const auto& job = r.vessels[v].policy.job;
-        if (!job) continue;
-        const auto i = study::policy_run_index(*job, m);
-        if (!i) continue;
-        const double p90 = jobs::quantile_h(job->runs[*i].distribution, 0.9);
-        if (p90 < best) { best = p90; bv = v; have = true; }
-      }
-      if (!have) continue;
+        if (x.start_month == quickest.start_month && x.rank == 1) cheapest = x.vessel;
       ++total;
-      if (bv == cheapest) ++agree;
-      else fastest = r.vessels[bv].name;
+      if (quickest.vessel == cheapest) ++agree;
+      else fastest = r.vessels[quickest.vessel].name;
     }
     if (total > 0 && agree < total)
       s += "<p>" + xml_escape(total > 1 ? fmt::format("By P90 duration the order differs: {} is the quicker in {} of {} "
@@ -301,8 +289,7 @@ std::string verdict(const study::StudyResult& r, const std::vector<study::Ranked
 }
 
 std::string ranking_table(const study::StudyResult& r, const std::vector<study::RankedVessel>& ranking) {
-  bool any_cost = false;
-  for (const auto& v : r.vessels) any_cost = any_cost || v.cost.has_value();
+  const bool any_cost = study::has_costs(r);
   const bool by_month = !r.spec.job.start_months.empty();
   std::string s = "<table>\n<tr>";
   if (by_month) s += "<th>Start month</th>";
@@ -313,7 +300,7 @@ std::string ranking_table(const study::StudyResult& r, const std::vector<study::
   for (const auto& rv : ranking) {
     const auto& v = r.vessels[rv.vessel];
     const auto& job = *v.policy.job;
-    const std::size_t i = *study::policy_run_index(job, rv.start_month);
+    const std::size_t i = rv.run;
     const auto& run = job.runs[i];
     s += "<tr>";
     if (by_month) s += cell(month_label(rv.start_month));
@@ -340,7 +327,7 @@ std::string workability_table(const study::StudyResult& r) {
     for (std::size_t ih = 0; ih < r.spec.heading_rad.size(); ++ih) s += num(percent(v.workability.back()[ih]));
     s += cell(policy_label(v.policy, r.spec.heading_rad.size())) +
          (v.policy.workability ? num(percent(*v.policy.workability)) : std::string("<td></td>")) +
-         cell(pretty_share(heading_share_text(v.policy))) + "</tr>\n";
+         cell(share_words(v.policy)) + "</tr>\n";
   }
   return s + "</table>\n";
 }
@@ -350,23 +337,17 @@ std::string assumptions(const study::StudyResult& r) {
   std::vector<std::string> items;
   std::string criteria = "Criteria: " + (r.criteria.operation.empty() ? r.criteria.file : r.criteria.operation);
   if (!r.criteria.description.empty()) criteria += " (" + r.criteria.description + ")";
-  auto statistic = [](const waves::StatisticSpec& st) {
-    std::string t = waves::to_string(st.statistic);
-    if (st.statistic == waves::Statistic::mpm_n) t += fmt::format(", the most probable maximum of N = {:g} oscillations", st.oscillations);
-    else if (st.statistic == waves::Statistic::mpm_duration) t += fmt::format(", the most probable maximum in {:g} h", st.duration_s / 3600.0);
-    return t;
-  };
   bool one_statistic = true;
   for (const auto& c : r.criteria.criteria)
-    one_statistic = one_statistic && statistic(c.statistic) == statistic(r.criteria.criteria.front().statistic);
+    one_statistic = one_statistic && waves::describe(c.statistic) == waves::describe(r.criteria.criteria.front().statistic);
   std::string list;
   for (const auto& c : r.criteria.criteria) {
     const double stop = c.stop_limit / c.unit_to_si, resume = c.resume_limit / c.unit_to_si;
     list += fmt::format("{}{} {:g} {}{}{}", list.empty() ? "" : "; ", c.name, stop, c.unit,
                         resume != stop ? fmt::format(" (resume {:g})", resume) : std::string(),
-                        one_statistic ? std::string() : " by " + statistic(c.statistic));
+                        one_statistic ? std::string() : " by " + waves::describe(c.statistic));
   }
-  if (one_statistic && !r.criteria.criteria.empty()) list += "; each by " + statistic(r.criteria.criteria.front().statistic);
+  if (one_statistic && !r.criteria.criteria.empty()) list += "; each by " + waves::describe(r.criteria.criteria.front().statistic);
   items.push_back(criteria + ": " + list + ".");
   std::string spectrum = fmt::format("Sea states: {} spectrum", waves::to_string(spec.limits.shape));
   if (spec.limits.shape == waves::SpectrumShape::jonswap) spectrum += fmt::format(" with gamma = {:g}", spec.limits.gamma);

@@ -175,8 +175,7 @@ void add_job_rows(std::vector<SummaryRow>& rows, SummaryRow base, const study::H
 std::string ranking_csv(const study::StudyResult& r, const std::vector<study::RankedVessel>& ranking, csv::Precision precision) {
   const bool by_month = !r.spec.job.start_months.empty();
   const bool cost = study::ranks_by_cost(r.spec.rank_by);
-  bool any_cost = false;
-  for (const auto& v : r.vessels) any_cost = any_cost || v.cost.has_value();
+  const bool any_cost = study::has_costs(r);
   std::vector<std::string> columns;
   if (by_month) columns.emplace_back("start_month");
   for (const char* x : {"rank", "vessel", "policy", "objective"}) columns.emplace_back(x);
@@ -190,7 +189,7 @@ std::string ranking_csv(const study::StudyResult& r, const std::vector<study::Ra
   for (const auto& rv : ranking) {
     const auto& v = r.vessels[rv.vessel];
     const auto& job = *v.policy.job;
-    const std::size_t i = *study::policy_run_index(job, rv.start_month);
+    const std::size_t i = rv.run;
     const jobs::JobRun& run = job.runs[i];
     if (by_month) w.cell(static_cast<long long>(rv.start_month));
     w.cell(rv.rank).cell(v.name).cell(policy_label(v.policy, r.spec.heading_rad.size())).cell(study::to_string(r.spec.rank_by));
@@ -215,8 +214,7 @@ std::string ranking_csv(const study::StudyResult& r, const std::vector<study::Ra
 void write_study(const study::StudyResult& r, OutputFolder& out, csv::Precision precision) {
   std::vector<std::string> notes = r.notes;
   const bool by_month = !r.spec.job.start_months.empty();
-  bool costs = false;
-  for (const auto& v : r.vessels) costs = costs || v.cost.has_value();
+  const bool costs = study::has_costs(r);
   csv::Writer summary(summary_columns(by_month, costs), precision);
   const bool series = r.job_climate && r.job_climate->series;
   for (const auto& v : r.vessels) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -50,23 +51,30 @@ namespace {
 
 // The cost of each run (docs/method.md, "Job cost"): mapped from the durations when the cost
 // follows them, otherwise from Monte Carlo realisations on the same weather (start month and
-// seed as the study's), with the mean from the run's own expectations.
+// seed as the study's), with the mean from the run's own expectations. The realisations depend
+// on the start month only, so runs of one month by several methods share one simulation.
 std::vector<jobs::CostDistribution> run_costs(const jobs::CostRates& rates, const jobs::JobModel& job,
                                               const jobs::JobWeather& weather, const std::vector<jobs::JobRun>& runs,
                                               const JobSpec& spec) {
+  const bool follows = jobs::cost_follows_duration(rates, job);
+  std::map<unsigned, jobs::CostDistribution> simulated;  // by start month
   std::vector<jobs::CostDistribution> out;
   for (const auto& run : runs) {
-    if (jobs::cost_follows_duration(rates, job)) {
+    if (follows) {
       out.push_back(jobs::cost_from_durations(rates, job, run.distribution));
       continue;
     }
-    jobs::SimulationOptions o;
-    o.realisations = spec.realisations;
-    o.seed = spec.seed;
-    o.threads = 1;  // the headings already run in parallel
-    o.keep_outcomes = true;
-    const jobs::SimulationResult sim = jobs::simulate_on_weather(job, weather, run.start_month, o);
-    jobs::CostDistribution c = jobs::cost_from_outcomes(rates, job, sim.outcomes, weather.chain.time_step_h);
+    auto it = simulated.find(run.start_month);
+    if (it == simulated.end()) {
+      jobs::SimulationOptions o;
+      o.realisations = spec.realisations;
+      o.seed = spec.seed;
+      o.threads = 1;  // the headings already run in parallel
+      o.keep_outcomes = true;
+      const jobs::SimulationResult sim = jobs::simulate_on_weather(job, weather, run.start_month, o);
+      it = simulated.emplace(run.start_month, jobs::cost_from_outcomes(rates, job, sim.outcomes, weather.chain.time_step_h)).first;
+    }
+    jobs::CostDistribution c = it->second;
     c.mean = jobs::mean_cost(rates, job, run.distribution);
     out.push_back(std::move(c));
   }

@@ -21,18 +21,6 @@ std::string degrees_list(const std::vector<double>& rad) {
   return text;
 }
 
-std::string statistic_text(const waves::StatisticSpec& s) {
-  switch (s.statistic) {
-    case waves::Statistic::mpm_n: return fmt::format("mpm-n (most probable maximum in N = {:g} oscillations)", s.oscillations);
-    case waves::Statistic::mpm_duration:
-      return fmt::format("mpm-duration (most probable maximum in T = {:g} s, N = T / Tz)", s.duration_s);
-    case waves::Statistic::significant: return "significant (2 sigma)";
-    case waves::Statistic::characteristic: return "characteristic (2 sqrt(2) sigma)";
-    case waves::Statistic::rms: return "rms (sigma)";
-  }
-  return waves::to_string(s.statistic);
-}
-
 // The scatter diagram from a climate folder (its climate.toml states the Hs labels) or from a
 // CSV (its header, else --hs-labels; never assumed: docs/formats/limits.md).
 climate::ScatterDiagram read_scatter_source(const LimitsSpec& spec, std::string& name, std::vector<std::string>& notes) {
@@ -76,7 +64,7 @@ std::vector<std::string> limit_method_notes(const operability::CriteriaSet& set,
                                   : fmt::format("spreading {} (exponent {:g})", waves::to_string(o.spreading.kind),
                                                 o.spreading.exponent)));
   for (const auto& c : set.criteria)
-    notes.push_back(fmt::format("criterion {}: statistic {}", c.name, statistic_text(c.statistic)));
+    notes.push_back(fmt::format("criterion {}: statistic {}", c.name, waves::describe(c.statistic)));
   return notes;
 }
 

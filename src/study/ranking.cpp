@@ -22,7 +22,11 @@ double objective(RankBy by, const jobs::JobRun& run, const jobs::CostDistributio
   return 0.0;
 }
 
-std::vector<RankedVessel> rank_vessels(const StudyResult& r) {
+bool has_costs(const StudyResult& r) {
+  return std::any_of(r.vessels.begin(), r.vessels.end(), [](const VesselResult& v) { return v.cost.has_value(); });
+}
+
+std::vector<RankedVessel> rank_vessels(const StudyResult& r, RankBy by) {
   std::vector<unsigned> months = r.spec.job.start_months;
   if (months.empty()) months = {0};
   std::vector<RankedVessel> out;
@@ -34,7 +38,7 @@ std::vector<RankedVessel> rank_vessels(const StudyResult& r) {
       const auto i = policy_run_index(*job, m);
       if (!i) continue;
       const jobs::CostDistribution* cost = job->costs.empty() ? nullptr : &job->costs[*i];
-      part.push_back(RankedVessel{v, m, 0, objective(r.spec.rank_by, job->runs[*i], cost), std::nullopt});
+      part.push_back(RankedVessel{v, *i, m, 0, objective(by, job->runs[*i], cost), std::nullopt});
     }
     // Stable: vessels with equal objectives keep the study's order, and share a rank.
     std::stable_sort(part.begin(), part.end(), [](const RankedVessel& a, const RankedVessel& b) { return a.value < b.value; });

@@ -16,6 +16,7 @@ namespace workability::study {
 
 struct RankedVessel {
   std::size_t vessel = 0;        ///< index into StudyResult::vessels
+  std::size_t run = 0;           ///< index into that vessel's policy job runs (and costs)
   unsigned start_month = 0;      ///< 0: no start month
   std::size_t rank = 0;          ///< 1: the best (smallest objective); equal values share a rank
   double value = 0.0;            ///< the objective [h] or [currency]
@@ -25,7 +26,14 @@ struct RankedVessel {
 /// The objective of one run (its cost when ranking by cost).
 [[nodiscard]] double objective(RankBy by, const jobs::JobRun& run, const jobs::CostDistribution* cost);
 
-/// Every vessel with a job, ranked within each start month (ascending months, then rank).
-[[nodiscard]] std::vector<RankedVessel> rank_vessels(const StudyResult& result);
+/// Every vessel with a job, ranked by `by` within each start month (ascending months, then rank).
+[[nodiscard]] std::vector<RankedVessel> rank_vessels(const StudyResult& result, RankBy by);
+/// The same by the study's own objective (rank_by).
+[[nodiscard]] inline std::vector<RankedVessel> rank_vessels(const StudyResult& result) {
+  return rank_vessels(result, result.spec.rank_by);
+}
+
+/// Whether any vessel of the study has a cost.
+[[nodiscard]] bool has_costs(const StudyResult& result);
 
 }  // namespace workability::study

@@ -23,18 +23,19 @@ namespace {
 void policy_on_scatter(const VesselSpec& vs, const StudySpec& spec, const climate::ScatterDiagram& scatter, VesselResult& vr) {
   PolicyResult& p = vr.policy;
   const operability::LimitTable& t = *vr.scatter_limits;
-  if (p.policy == operability::HeadingPolicy::fixed) {
-    p.workability = vr.weighted_workability.back();
-    for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih) p.share_heading_deg.push_back(to_degrees(spec.heading_rad[ih]));
-    p.share = spec.heading_weight;
-  } else if (p.policy == operability::HeadingPolicy::best) {
-    const auto best = operability::best_heading_limits(t);
-    p.workability = operability::scatter_workability(best.table, scatter, t.criteria.size()).front();
-    for (std::size_t ih = 0; ih < spec.heading_rad.size(); ++ih) p.share_heading_deg.push_back(to_degrees(spec.heading_rad[ih]));
-    p.share = operability::best_heading_shares(best, spec.heading_rad.size(), scatter);
-  } else {
+  if (p.policy == operability::HeadingPolicy::geographic) {
     vr.notes.push_back(vs.name + ": heading policy geographic: the scatter diagram has no wave directions, so no "
                        "workability_pct is given for the policy; job_workable_pct is the series' workable time");
+    return;
+  }
+  for (const double h : spec.heading_rad) p.share_heading_deg.push_back(to_degrees(h));
+  if (p.policy == operability::HeadingPolicy::fixed) {
+    p.workability = vr.weighted_workability.back();
+    p.share = spec.heading_weight;
+  } else {
+    const auto best = operability::best_heading_limits(t);
+    p.workability = operability::scatter_workability(best.table, scatter, t.criteria.size()).front();
+    p.share = operability::best_heading_shares(best, spec.heading_rad.size(), scatter);
   }
 }
 

@@ -310,4 +310,16 @@ double statistic_value(const StatisticSpec& spec, const SpectralMoments& m) {
   return 0.0;
 }
 
+std::string describe(const StatisticSpec& s) {
+  switch (s.statistic) {
+    case Statistic::mpm_n: return fmt::format("mpm-n (most probable maximum in N = {:g} oscillations)", s.oscillations);
+    case Statistic::mpm_duration:
+      return fmt::format("mpm-duration (most probable maximum in T = {:g} s, N = T / Tz)", s.duration_s);
+    case Statistic::significant: return "significant (2 sigma)";
+    case Statistic::characteristic: return "characteristic (2 sqrt(2) sigma)";
+    case Statistic::rms: return "rms (sigma)";
+  }
+  return to_string(s.statistic);
+}
+
 }  // namespace workability::waves

@@ -182,6 +182,9 @@ struct StatisticSpec {
 };
 /// Messages naming field, value and rule; empty when valid (only the parameter in use is checked).
 [[nodiscard]] std::vector<std::string> validate(const StatisticSpec& spec);
+/// The statistic in words for notes and reports, e.g. "mpm-n (most probable maximum in N = 1000
+/// oscillations)".
+[[nodiscard]] std::string describe(const StatisticSpec& spec);
 
 /// The statistic's value [unit] for a response with moments m. mpm_duration needs m.m2 > 0.
 /// Throws std::invalid_argument when spec is invalid or (mpm_duration) N = T / Tz <= 1.
