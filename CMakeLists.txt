@@ -87,9 +87,10 @@ workability_stage(response DEPENDS hydro waves core
                   PRIVATE_LIBS NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 # Dynamic positioning (docs/dp.md): loads, thrusters, NLopt thrust allocation, capability.
 workability_stage(dp DEPENDS hydro waves core PRIVATE_LIBS NLopt::nlopt SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
-# Moored vessels in the time domain (docs/mooring.md): retardation functions, the Cummins equation.
-workability_stage(mooring DEPENDS hydro waves core PRIVATE_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 workability_stage(workability DEPENDS response dp waves climate jobs core)
+# Moored vessels in the time domain (docs/mooring.md): retardation functions, the Cummins
+# equation; a criteria set (workability) becomes berth criteria.
+workability_stage(mooring DEPENDS workability hydro waves core PRIVATE_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 workability_stage(operations DEPENDS workability jobs climate core)
 workability_stage(study DEPENDS workability response dp hydro waves operations jobs climate core)
 workability_stage(report DEPENDS study workability operations dp jobs climate plot core)

@@ -94,11 +94,20 @@ void Cummins_Tanker_3h_Berthed_10Lines_4Fenders(benchmark::State& state) {
   p.hs_m = 1.0;
   p.period_s = 12.0;
   p.period_kind = waves::PeriodKind::tp;
-  const auto comps = mooring::wave_components(db, 13, waves::make_spectrum(p), 0.25, 1.6, 300, 7u);
+  auto comps = mooring::wave_components(db, 13, waves::make_spectrum(p), 0.25, 1.6, 300, 7u);
+  // state.range(0) = 1: with the bound long waves of the sea in 15 m of water (docs/mooring.md,
+  // "Long waves"), built inside the timed loop as a run at a berth builds them.
+  const bool bound = state.range(0) == 1;
   mooring::CumminsOptions o;
   o.duration_s = 3.0 * 3600.0;
   o.output_step_s = 0.5;
-  for (auto _ : state) benchmark::DoNotOptimize(mooring::simulate_cummins(model, comps, o).displacement.data());
+  for (auto _ : state) {
+    if (bound)
+      comps.long_waves = mooring::bound_long_waves(mooring::long_wave_body(db), comps.omega_rad_s, comps.amplitude_m,
+                                                   comps.phase_rad, db.heading_rad[13], 15.0);
+    benchmark::DoNotOptimize(mooring::simulate_cummins(model, comps, o).displacement.data());
+  }
+  state.counters["long_wave_pairs"] = static_cast<double>(comps.long_waves.size());
 }
-BENCHMARK(Cummins_Tanker_3h_Berthed_10Lines_4Fenders)->Unit(benchmark::kMillisecond);
+BENCHMARK(Cummins_Tanker_3h_Berthed_10Lines_4Fenders)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 }  // namespace

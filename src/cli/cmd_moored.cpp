@@ -28,7 +28,7 @@ void run_moored_command(const MooredOptions& o, const workability::Progress& pro
   using namespace workability;
   constexpr double deg = std::numbers::pi / 180.0;
   const mooring::Berth berth = mooring::read_berth(o.berth);
-  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, o.heading_deg * deg, berth, o.berth, progress);
+  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, {o.heading_deg * deg}, berth, o.berth, progress);
   const hydro::HydroDB& db = ship.db;
   const std::string& source = ship.source;
   mooring::MooredSeaState sea;

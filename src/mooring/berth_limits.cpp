@@ -17,8 +17,10 @@ namespace {
 /// Pierson-Moskowitz: Tp / Tz (docs/method.md).
 constexpr double tp_over_tz = 1.4049;
 
-/// Each criterion's measure of one run, in the order of `names`.
-std::vector<double> measures(const MooredRun& run, const Berth& berth, const std::vector<std::string>& names) {
+/// Each criterion's measure of one run, in the order of `names` (the motions' after the four
+/// berth criteria).
+std::vector<double> measures(const MooredRun& run, const Berth& berth, const std::vector<std::string>& names,
+                             const std::vector<MotionCriterion>& motions) {
   std::vector<double> out;
   for (const std::string& n : names) {
     double m = 0.0;
@@ -30,6 +32,14 @@ std::vector<double> measures(const MooredRun& run, const Berth& berth, const std
       for (std::size_t f = 0; f < berth.fenders.size(); ++f) m = std::max(m, run.statistics[6 + berth.lines.size() + f].max);
     out.push_back(m);
   }
+  for (const MotionCriterion& mc : motions) {
+    // The record's statistics are in m and deg; the criterion in m and rad.
+    const double std_si = run.statistics[static_cast<std::size_t>(mc.dof)].std * (mc.dof < 3 ? 1.0 : std::numbers::pi / 180.0);
+    const double factor = mc.statistic == waves::Statistic::significant ? 2.0
+                          : mc.statistic == waves::Statistic::rms       ? 1.0
+                                                                        : 2.0 * std::numbers::sqrt2;
+    out.push_back(factor * std_si);
+  }
   return out;
 }
 }  // namespace
@@ -38,9 +48,9 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
                               const BerthLimitRequest& r) {
   BerthLimits out;
   std::vector<double> limit;
-  auto add = [&](const char* name, double value) {
+  auto add = [&](const std::string& name, double value) {
     if (value > 0.0) {
-      out.criterion_names.emplace_back(name);
+      out.criterion_names.push_back(name);
       limit.push_back(value);
     }
   };
@@ -48,7 +58,15 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
   add("sway_peak_to_peak", c.max_sway_peak_to_peak_m);
   add("line_utilisation", c.max_line_utilisation);
   add("fender_force", c.max_fender_force_kn);
+  const std::size_t berth_criteria = out.criterion_names.size();
+  for (const MotionCriterion& m : c.motions) {
+    if (!(m.limit > 0.0) || m.dof < 0 || m.dof > 5)
+      throw InputError("criteria", m.name, "a motion criterion needs a DOF 0..5 and a limit > 0");
+    out.criterion_names.push_back(m.name);
+    limit.push_back(m.limit);
+  }
   if (out.criterion_names.empty()) throw InputError("criteria", "", "no berth criterion given");
+  const std::vector<std::string> berth_names(out.criterion_names.begin(), out.criterion_names.begin() + static_cast<std::ptrdiff_t>(berth_criteria));
   if (c.max_line_utilisation > 0.0 && berth.lines.empty())
     throw InputError("criteria", "line utilisation", "the berth has no lines");
   if (c.max_fender_force_kn > 0.0 && berth.fenders.empty())
@@ -56,22 +74,38 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
   for (std::size_t k = 0; k < r.tz_s.size(); ++k)
     if (!(r.tz_s[k] > 0.0) || (k > 0 && !(r.tz_s[k] > r.tz_s[k - 1])))
       throw InputError("--tz", "", "periods must be positive and ascending");
-  // The database's heading every run uses (refused before any run when none is near).
-  out.heading_deg = db.heading_rad[nearest_heading(db, r.heading_rad)] * 180.0 / std::numbers::pi;
-  out.cells.resize(r.tz_s.size());
-  parallel_for(r.tz_s.size(), r.threads, [&](std::size_t k) {
-    const double tz = r.tz_s[k];
+  if (r.headings_rad.empty() || r.headings_rad.size() > max_berth_headings)
+    throw InputError("--heading-deg", "", fmt::format("{} headings; give 1 to {}", r.headings_rad.size(), max_berth_headings));
+  // The database's headings every run uses (refused before any run when one is not near).
+  for (double h : r.headings_rad) out.headings_deg.push_back(db.heading_rad[nearest_heading(db, h)] * 180.0 / std::numbers::pi);
+
+  // One search per (heading, period), the grid's periods first, then the midpoints to check.
+  struct Job {
+    std::size_t heading;
+    double tz;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t h = 0; h < r.headings_rad.size(); ++h)
+    for (double tz : r.tz_s) jobs.push_back({h, tz});
+  const std::size_t grid_jobs = jobs.size();
+  if (r.check_interpolation)
+    for (std::size_t h = 0; h < r.headings_rad.size(); ++h)
+      for (std::size_t k = 1; k < r.tz_s.size(); ++k) jobs.push_back({h, 0.5 * (r.tz_s[k - 1] + r.tz_s[k])});
+  std::vector<BerthLimitCell> cells(jobs.size());
+  parallel_for(jobs.size(), r.threads, [&](std::size_t j) {
+    const double tz = jobs[j].tz;
     auto run_at = [&](double hs) {
       MooredSeaState sea;
       sea.hs_m = hs;
       sea.tp_s = tp_over_tz * tz;
-      sea.heading_rad = r.heading_rad;
+      sea.heading_rad = r.headings_rad[jobs[j].heading];
       sea.duration_s = r.duration_s;
       sea.seed = r.seed;
       sea.second_order = r.second_order;
-      return measures(run_moored(db, berth, sea, 0.5), berth, out.criterion_names);
+      return measures(run_moored(db, berth, sea, 0.5), berth, berth_names, c.motions);
     };
     BerthLimitCell cell;
+    cell.heading_deg = out.headings_deg[jobs[j].heading];
     cell.tz_s = tz;
     const std::vector<double> at_max = run_at(r.hs_max_m);
     for (std::size_t i = 0; i < limit.size(); ++i) {
@@ -92,8 +126,20 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
     const auto worst = std::min_element(cell.limiting_hs_m.begin(), cell.limiting_hs_m.end());
     cell.all_hs_m = *worst;
     cell.governing = out.criterion_names[static_cast<std::size_t>(worst - cell.limiting_hs_m.begin())];
-    out.cells[k] = std::move(cell);
+    cells[j] = std::move(cell);
   });
+  out.cells.assign(cells.begin(), cells.begin() + static_cast<std::ptrdiff_t>(grid_jobs));
+  const std::size_t nt = r.tz_s.size();
+  for (std::size_t j = grid_jobs; j < jobs.size(); ++j) {
+    // Midpoint k between grid periods k - 1 and k of the same heading.
+    const std::size_t h = jobs[j].heading, k = (j - grid_jobs) % (nt - 1) + 1;
+    InterpolationCheck ch;
+    ch.heading_deg = cells[j].heading_deg;
+    ch.tz_s = cells[j].tz_s;
+    ch.direct_hs_m = cells[j].all_hs_m;
+    ch.interpolated_hs_m = 0.5 * (cells[h * nt + k - 1].all_hs_m + cells[h * nt + k].all_hs_m);
+    out.checks.push_back(ch);
+  }
   return out;
 }
 
@@ -102,13 +148,23 @@ std::string format_berth_limiting_hs_csv(const BerthLimits& b) {
                 csv::Precision::engineering);
   for (const auto& c : b.cells) {
     for (std::size_t i = 0; i < b.criterion_names.size(); ++i) {
-      w.cell(b.heading_deg).cell(c.tz_s).cell(b.criterion_names[i]).cell(c.limiting_hs_m[i]).cell(c.limiting_hs_m[i]);
+      w.cell(c.heading_deg).cell(c.tz_s).cell(b.criterion_names[i]).cell(c.limiting_hs_m[i]).cell(c.limiting_hs_m[i]);
       w.cell(c.capped[i] ? "capped" : "ok").cell(std::string_view());
       w.end_row();
     }
     const bool all_capped = std::all_of(c.capped.begin(), c.capped.end(), [](bool x) { return x; });
-    w.cell(b.heading_deg).cell(c.tz_s).cell("all").cell(c.all_hs_m).cell(c.all_hs_m);
+    w.cell(c.heading_deg).cell(c.tz_s).cell("all").cell(c.all_hs_m).cell(c.all_hs_m);
     w.cell(all_capped ? "capped" : "ok").cell(c.governing);
+    w.end_row();
+  }
+  return w.text();
+}
+
+std::string format_interpolation_check_csv(const BerthLimits& b) {
+  csv::Writer w({"heading_deg", "tz_s", "direct_limiting_hs_m", "interpolated_limiting_hs_m", "difference_m"},
+                csv::Precision::engineering);
+  for (const auto& c : b.checks) {
+    w.cell(c.heading_deg).cell(c.tz_s).cell(c.direct_hs_m).cell(c.interpolated_hs_m).cell(c.interpolated_hs_m - c.direct_hs_m);
     w.end_row();
   }
   return w.text();

@@ -4,6 +4,7 @@
 #include <nvector/nvector_serial.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -190,7 +191,7 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
   State s;
   s.model = &model;
   s.inertia = Eigen::PartialPivLU<Matrix6>(model.inertia);
-  if (!waves.omega_rad_s.empty()) {
+  if (!waves.omega_rad_s.empty() || !waves.long_waves.empty()) {
     // Tabulated by rotating each component's phasor by e^{i w dt}: no cosine per sample.
     s.force_step = 0.25 * h;
     const auto n_force = static_cast<std::size_t>(4 * n_steps + 2);
@@ -243,6 +244,54 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
           const double f = u - static_cast<double>(j);
           s.force[i](dof) += (1.0 - f) * slow[j] + f * slow[j + 1];
         }
+      }
+    }
+    // Long waves (periods from 20 s) tabulated every second: linear interpolation loses 1.2 %
+    // of a 20 s wave's amplitude and 0.1 % at one minute.
+    if (!waves.long_waves.empty()) {
+      const double slow_step = 1.0;
+      const auto n_slow = static_cast<std::size_t>(std::ceil(s.force_step * static_cast<double>(n_force) / slow_step)) + 2;
+      // Thousands of bound-wave pairs: the phasors and forces as plain arrays, one sweep per
+      // sample, so that the sums vectorise.
+      const std::size_t nc = waves.long_waves.size();
+      std::vector<double> rr(nc, 1.0), ri(nc, 0.0), sr(nc), si(nc);
+      std::array<std::vector<double>, 6> fr, fi;
+      for (int d = 0; d < 6; ++d) {
+        fr[d].resize(nc);
+        fi[d].resize(nc);
+      }
+      for (std::size_t c = 0; c < nc; ++c) {
+        sr[c] = std::cos(waves.long_waves[c].omega_rad_s * slow_step);
+        si[c] = std::sin(waves.long_waves[c].omega_rad_s * slow_step);
+        for (int d = 0; d < 6; ++d) {
+          fr[d][c] = waves.long_waves[c].force(d).real();
+          fi[d][c] = waves.long_waves[c].force(d).imag();
+        }
+      }
+      std::vector<Vector6> slow(n_slow, Vector6::Zero());
+      for (std::size_t i = 0; i < n_slow; ++i) {
+        for (int d = 0; d < 6; ++d) {
+          const double* a = fr[d].data();
+          const double* b = fi[d].data();
+          // Four partial sums: independent chains the compiler may keep in vector registers.
+          double sum[4] = {0.0, 0.0, 0.0, 0.0};
+          std::size_t c = 0;
+          for (; c + 4 <= nc; c += 4)
+            for (int u = 0; u < 4; ++u) sum[u] += a[c + u] * rr[c + u] - b[c + u] * ri[c + u];
+          for (; c < nc; ++c) sum[0] += a[c] * rr[c] - b[c] * ri[c];
+          slow[i](d) = (sum[0] + sum[1]) + (sum[2] + sum[3]);
+        }
+        for (std::size_t c = 0; c < nc; ++c) {
+          const double re = rr[c] * sr[c] - ri[c] * si[c];
+          ri[c] = rr[c] * si[c] + ri[c] * sr[c];
+          rr[c] = re;
+        }
+      }
+      for (std::size_t i = 0; i < n_force; ++i) {
+        const double u = s.force_step * static_cast<double>(i) / slow_step;
+        const auto j = std::min(static_cast<std::size_t>(u), n_slow - 2);
+        const double f = u - static_cast<double>(j);
+        s.force[i] += (1.0 - f) * slow[j] + f * slow[j + 1];
       }
     }
     if (o.ramp_s > 0.0)

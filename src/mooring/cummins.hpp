@@ -10,6 +10,7 @@
 
 #include "hydro/hydro_db.hpp"
 #include "mooring/lines.hpp"
+#include "mooring/long_waves.hpp"
 #include "mooring/retardation.hpp"
 #include "waves/spectrum.hpp"
 
@@ -43,6 +44,10 @@ struct WaveComponents {
   /// Mean drift per amplitude squared [N/m^2, N m/m^2] at each component, surge, sway and yaw
   /// (the other DOF 0); empty without drift.
   std::vector<hydro::Vector6> drift_per_amplitude_squared;
+  /// Long waves (mooring/long_waves.hpp): bound long waves of these components, free long waves
+  /// at the berth; each its force at t = 0. Tabulated every second, always added (the caller
+  /// decides which to include).
+  std::vector<SlowComponent> long_waves;
 };
 [[nodiscard]] WaveComponents wave_components(const hydro::HydroDB& db, std::size_t heading_index,
                                              const waves::Spectrum& spectrum, double omega_min, double omega_max,

@@ -46,7 +46,20 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   p.hs_m = sea.hs_m;
   p.period_s = sea.tp_s;
   p.period_kind = waves::PeriodKind::tp;
-  const WaveComponents comps = wave_components(db, ib, waves::make_spectrum(p), 0.25, 1.6, sea.components, sea.seed);
+  WaveComponents comps = wave_components(db, ib, waves::make_spectrum(p), 0.25, 1.6, sea.components, sea.seed);
+  // Long waves (docs/mooring.md, "Long waves"): the bound long waves belong to the second-order
+  // force; free long waves at the berth are a sea of their own, with phases of their own.
+  std::size_t bound_pairs = 0;
+  if (sea.second_order && berth.bound_long_waves) {
+    const auto bound = bound_long_waves(long_wave_body(db), comps.omega_rad_s, comps.amplitude_m, comps.phase_rad,
+                                        db.heading_rad[ib], berth.water_depth_m);
+    bound_pairs = bound.size();
+    comps.long_waves.insert(comps.long_waves.end(), bound.begin(), bound.end());
+  }
+  if (berth.long_waves) {
+    const auto free = free_long_waves(long_wave_body(db), *berth.long_waves, berth.water_depth_m, sea.seed + 7919U);
+    comps.long_waves.insert(comps.long_waves.end(), free.begin(), free.end());
+  }
   CumminsOptions o;
   o.duration_s = startup_s + sea.duration_s;
   o.output_step_s = output_step_s;
@@ -112,6 +125,22 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   out.notes.push_back(fmt::format(
       "hydrodynamics in deep water (finite depth is not yet modelled: docs/mooring.md) against a berth depth of {:g} m",
       berth.water_depth_m));
+  if (bound_pairs > 0)
+    out.notes.push_back(fmt::format(
+        "bound long waves in {:g} m of water: {} component pairs with periods from 20 s, their force by the long-wave "
+        "approximation of a slender ship (docs/mooring.md, \"Long waves\")",
+        berth.water_depth_m, bound_pairs));
+  else if (sea.second_order && !berth.bound_long_waves)
+    out.notes.push_back("bound long waves: left out (bound_long_waves = false in the berth file)");
+  if (berth.long_waves) {
+    double m0 = 0.0;
+    const auto& f = berth.long_waves->frequency_hz;
+    const auto& d = berth.long_waves->density_m2_per_hz;
+    for (std::size_t i = 1; i < f.size(); ++i) m0 += 0.5 * (d[i] + d[i - 1]) * (f[i] - f[i - 1]);
+    out.notes.push_back(fmt::format("free long waves at the berth: Hm0 {:.3g} m from {:g} to {:g} Hz towards {:g} deg, {} components",
+                                    4.0 * std::sqrt(m0), f.front(), f.back(), berth.long_waves->heading_rad * deg,
+                                    berth.long_waves->components));
+  }
   out.notes.push_back(sea.second_order && !comps.drift_per_amplitude_squared.empty()
                           ? "second order: mean and slowly varying drift by Newman's approximation from the database's mean drift"
                           : (sea.second_order ? "second order: none, the database has no mean drift"

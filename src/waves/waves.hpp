@@ -5,6 +5,7 @@
 //                   S(omega) [m^2 s/rad], DNV-RP-C205 period relations, a default frequency grid
 //   sea_state.hpp   spreading (long-crested, cos-2s, cos-n), multi-component SeaState,
 //                   directional spectrum S(omega, beta_j) as an nw x nb matrix
+//   dispersion.hpp  finite-depth wave number and group velocity
 //   statistics.hpp  quadrature, moments m0 m1 m2 m4, response spectra, Tz, significant /
 //                   characteristic / MPM amplitudes, Rayleigh, Ochi-Bolton order statistics,
 //                   the Statistic a criterion names

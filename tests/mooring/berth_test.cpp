@@ -1,6 +1,9 @@
 // The berth reader on the shipped example (docs/formats/berth.md): units converted (kN to N),
 // normals made unit, the lines' pretension from their length; the run's tables.
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -9,6 +12,7 @@
 #include "mooring/io/berth_reader.hpp"
 #include "mooring/moored_run.hpp"
 #include "core/error.hpp"
+#include "core/text_file.hpp"
 #include "test_support.hpp"
 
 namespace mooring = workability::mooring;
@@ -68,4 +72,36 @@ TEST(Berth, ARunGivesOneColumnPerQuantityAndStatisticsThatMatchTheSeries) {
   const std::string csv = mooring::format_moored_statistics_csv(run);
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "quantity,unit,mean,std,significant,characteristic,min,max,peak_to_peak,breaking_load_kn,utilisation");
+}
+
+TEST(Berth, ALongWaveSpectrumIsReadAndItsBoundsHeld) {
+  const std::string base = (workability::test::source_dir() / "berths/dsv80-quay.toml").string();
+  const std::string text = workability::read_text_file(base);
+  const auto dir = std::filesystem::temp_directory_path() / "workability_berth_long_waves";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& extra) {
+    const std::string path = (dir / "b.toml").string();
+    std::ofstream(path) << "bound_long_waves = false\n" << text << "\n" << extra;  // top-level keys before the tables
+    return path;
+  };
+  const mooring::Berth b = mooring::read_berth(write(
+      "[long_waves]\nfrequency_hz = [0.005, 0.01, 0.02]\ndensity_m2_per_hz = [0.0, 2.0, 0.5]\ndirection_deg = 90\ncomponents = 50\n"));
+  EXPECT_FALSE(b.bound_long_waves);
+  ASSERT_TRUE(b.long_waves.has_value());
+  EXPECT_EQ(b.long_waves->components, 50u);
+  EXPECT_NEAR(b.long_waves->heading_rad, std::numbers::pi / 2, 1e-15);
+  EXPECT_DOUBLE_EQ(b.long_waves->density_m2_per_hz[1], 2.0);
+  // Beyond 0.05 Hz, falling frequencies, a negative density: one line naming the field.
+  for (const char* bad : {"frequency_hz = [0.005, 0.06]\ndensity_m2_per_hz = [0.0, 1.0]\n",
+                          "frequency_hz = [0.01, 0.005]\ndensity_m2_per_hz = [0.0, 1.0]\n",
+                          "frequency_hz = [0.005, 0.01]\ndensity_m2_per_hz = [0.0, -1.0]\n",
+                          "frequency_hz = [0.005, 0.01]\ndensity_m2_per_hz = [0.0]\n"}) {
+    try {
+      (void)mooring::read_berth(write(std::string("[long_waves]\n") + bad + "direction_deg = 90\n"));
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const workability::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("long_waves."), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
 }

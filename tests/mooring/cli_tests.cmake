@@ -11,3 +11,10 @@ add_test(NAME cli.berth_limits_then_jobs
          COMMAND sh -c "${WK} -q berth-limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --tz 4,5 --heading-deg 150 --max-surge-p2p-m 1.0 --duration-h 0.05 --first-order-only --out ${CLI_OUT}/berth_limits && grep -c ',all,' ${CLI_OUT}/berth_limits/limiting_hs.csv && ${WK} -q jobs --climate ${BAD}/series --limits ${CLI_OUT}/berth_limits/limiting_hs.csv --heading-deg 150 --job-hours 2 --method replay --out ${CLI_OUT}/berth_jobs && cat ${CLI_OUT}/berth_jobs/job_duration_summary.csv")
 set_tests_properties(cli.berth_limits_then_jobs PROPERTIES PASS_REGULAR_EXPRESSION
   "^2\nstart_month,method,[^\n]*\nall,replay,[0-9.]+,")
+
+# The Sea21 container criteria over two headings with the interpolation check: an "all" row per
+# heading and period, and the check's table with one midpoint per heading.
+add_test(NAME cli.berth_limits_sea21_headings
+         COMMAND sh -c "${WK} -q berth-limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --tz 4,5 --heading-deg 150,180 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-container.toml --check-interpolation --duration-h 0.05 --first-order-only --out ${CLI_OUT}/berth_sea21 && grep -c ',all,' ${CLI_OUT}/berth_sea21/limiting_hs.csv && grep -c ',roll,' ${CLI_OUT}/berth_sea21/limiting_hs.csv && head -1 ${CLI_OUT}/berth_sea21/interpolation_check.csv && grep -c '4.50' ${CLI_OUT}/berth_sea21/interpolation_check.csv")
+set_tests_properties(cli.berth_limits_sea21_headings PROPERTIES PASS_REGULAR_EXPRESSION
+  "^4\n4\nheading_deg,tz_s,direct_limiting_hs_m,interpolated_limiting_hs_m,difference_m\n2\n")

@@ -1,8 +1,9 @@
 #include "mooring/io/berth_reader.hpp"
 
 #include <cmath>
-#include <stdexcept>
+#include <numbers>
 #include <set>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -53,7 +54,7 @@ void check_curve(const TomlTable& t, const char* x_key, const std::vector<double
 
 Berth read_berth(const std::string& path) {
   const TomlTable root = TomlTable::read_file(path);
-  root.check_keys({"name", "description", "water_depth_m", "line", "fender"});
+  root.check_keys({"name", "description", "water_depth_m", "line", "fender", "bound_long_waves", "long_waves"});
   Berth b;
   b.name = root.contains("name") ? root.string("name") : path;
   b.water_depth_m = root.number("water_depth_m");
@@ -138,6 +139,34 @@ Berth read_berth(const std::string& path) {
     if (f.friction < 0.0 || f.friction > 1.0)
       throw InputError(path, "field " + t.field("friction"), fmt::format("must be in [0, 1], got {:g}", f.friction));
     b.fenders.push_back(std::move(f));
+  }
+  b.bound_long_waves = root.optional_boolean("bound_long_waves").value_or(true);
+  if (const auto lw = root.optional_table("long_waves")) {
+    lw->check_keys({"frequency_hz", "density_m2_per_hz", "direction_deg", "components", "source"});
+    LongWaveSpectrum s;
+    s.frequency_hz = lw->numbers("frequency_hz");
+    s.density_m2_per_hz = lw->numbers("density_m2_per_hz");
+    const std::string ff = "field " + lw->field("frequency_hz"), fd = "field " + lw->field("density_m2_per_hz");
+    if (s.frequency_hz.size() < 2 || s.frequency_hz.size() > max_curve_points)
+      throw InputError(path, ff, fmt::format("{} frequencies; give 2 to {}", s.frequency_hz.size(), max_curve_points));
+    if (s.density_m2_per_hz.size() != s.frequency_hz.size())
+      throw InputError(path, fd, fmt::format("{} densities for {} frequencies", s.density_m2_per_hz.size(), s.frequency_hz.size()));
+    for (std::size_t i = 0; i < s.frequency_hz.size(); ++i) {
+      if (!(s.frequency_hz[i] > 0.0) || (i > 0 && !(s.frequency_hz[i] > s.frequency_hz[i - 1])))
+        throw InputError(path, ff, fmt::format("must be > 0 and ascending: {:g} at position {}", s.frequency_hz[i], i + 1));
+      if (s.density_m2_per_hz[i] < 0.0)
+        throw InputError(path, fd, fmt::format("a negative density, {:g} m^2/Hz, at position {}", s.density_m2_per_hz[i], i + 1));
+    }
+    // Long waves are slow: above 0.05 Hz (20 s) the first-order database already holds them.
+    if (s.frequency_hz.back() > 0.05)
+      throw InputError(path, ff, fmt::format("{:g} Hz: long waves end at 0.05 Hz (periods from 20 s); shorter waves belong to the sea state",
+                                             s.frequency_hz.back()));
+    s.heading_rad = lw->number("direction_deg") * std::numbers::pi / 180.0;
+    const auto n = lw->optional_integer("components").value_or(100);
+    if (n < 1 || static_cast<std::size_t>(n) > max_long_wave_components)
+      throw InputError(path, "field " + lw->field("components"), fmt::format("{}: give 1 to {}", n, max_long_wave_components));
+    s.components = static_cast<std::size_t>(n);
+    b.long_waves = std::move(s);
   }
   return b;
 }

@@ -2,10 +2,12 @@
 // fenders of a ship at a quay or on its anchors, in SI except where a key's name says kN.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "mooring/lines.hpp"
+#include "mooring/long_waves.hpp"
 
 namespace workability::mooring {
 
@@ -13,12 +15,18 @@ namespace workability::mooring {
 inline constexpr std::size_t max_berth_lines = 64;
 inline constexpr std::size_t max_berth_fenders = 64;
 inline constexpr std::size_t max_curve_points = 200;
+inline constexpr std::size_t max_long_wave_components = 2000;
 
 struct Berth {
   std::string name;
   double water_depth_m = 0.0;
   std::vector<MooringLine> lines;
   std::vector<Fender> fenders;
+  /// The bound long waves of the wind sea in this depth, with the second-order force
+  /// (docs/mooring.md, "Long waves"); `bound_long_waves = false` in the file leaves them out.
+  bool bound_long_waves = true;
+  /// Free long waves at the berth ([long_waves]: a harbour model's or model tests' spectrum).
+  std::optional<LongWaveSpectrum> long_waves;
 };
 
 /// Reads and checks a berth file. InputError naming the file and field, among others, for: a line of zero

@@ -13,7 +13,8 @@
 
 namespace workability::mooring {
 
-MooredShip moored_ship(const std::string& wamit, const std::string& folder, double heading_rad, const Berth& berth,
+MooredShip moored_ship(const std::string& wamit, const std::string& folder, const std::vector<double>& headings_rad,
+                       const Berth& berth,
                        const std::string& berth_file, const Progress& progress) {
   if (wamit.empty() == folder.empty()) throw InputError("--wamit / --vessel", "", "give exactly one of them");
   MooredShip s;
@@ -38,7 +39,7 @@ MooredShip moored_ship(const std::string& wamit, const std::string& folder, doub
   const double step = panel ? 0.1 : 0.05;
   hydro::DatabaseRequest r;
   for (double w = step; w < 3.0 + 1e-9; w += step) r.omega_rad_s.push_back(w);
-  r.heading_rad = {heading_rad};
+  r.heading_rad = headings_rad;
   r.panel_mean_drift = panel;
   progress.say(fmt::format("{} hydrodynamics of {} ...", hydro::to_string(v.hydrodynamics.method), v.name));
   s.db = hydro::vessel_database(v, r);

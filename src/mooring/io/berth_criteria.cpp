@@ -1,0 +1,31 @@
+#include "mooring/io/berth_criteria.hpp"
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace workability::mooring {
+
+std::vector<MotionCriterion> berth_motion_criteria(const operability::CriteriaSet& set) {
+  std::vector<MotionCriterion> out;
+  for (std::size_t i = 0; i < set.criteria.size(); ++i) {
+    const operability::Criterion& c = set.criteria[i];
+    const std::string where = fmt::format("field criterion[{}]", i);
+    if (c.response != operability::Response::motion)
+      throw InputError(set.file, where + ".response",
+                       fmt::format("criterion \"{}\": a berth takes rigid-body motions (surge .. yaw) only", c.name));
+    const waves::Statistic s = c.statistic.statistic;
+    if (s != waves::Statistic::significant && s != waves::Statistic::characteristic && s != waves::Statistic::rms)
+      throw InputError(set.file, where + ".statistic",
+                       fmt::format("criterion \"{}\": a berth judges a record by significant, characteristic or rms", c.name));
+    MotionCriterion m;
+    m.name = c.name;
+    m.dof = static_cast<int>(c.dof);
+    m.statistic = s;
+    m.limit = c.stop_limit;
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace workability::mooring

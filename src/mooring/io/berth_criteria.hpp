@@ -1,0 +1,19 @@
+// A criteria file (docs/formats/criteria.md) as the motion criteria of a berthed ship: the Sea21
+// tables (criteria/sea21-container.toml, criteria/sea21-bulk-carrier.toml) name rigid-body
+// motions with the characteristic statistic, 2 sqrt(2) RMS (docs/mooring.md, "Limits at a berth").
+#pragma once
+
+#include <vector>
+
+#include "mooring/berth_limits.hpp"
+#include "workability/criteria.hpp"
+
+namespace workability::mooring {
+
+/// One MotionCriterion per criterion. InputError naming the criteria file and the criterion's
+/// field for a response that is not a rigid-body motion, or a statistic other than
+/// significant, characteristic or rms (a berthed ship's record is judged by its standard
+/// deviation; an MPM needs a count of oscillations a berth record does not define).
+[[nodiscard]] std::vector<MotionCriterion> berth_motion_criteria(const operability::CriteriaSet& set);
+
+}  // namespace workability::mooring
