@@ -92,7 +92,7 @@ workability_stage(workability DEPENDS response dp waves climate jobs core)
 # equation; a criteria set (workability) becomes berth criteria.
 workability_stage(mooring DEPENDS workability hydro waves core PRIVATE_LIBS SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 workability_stage(operations DEPENDS workability jobs climate core)
-workability_stage(study DEPENDS workability response dp hydro waves operations jobs climate core)
+workability_stage(study DEPENDS workability response dp mooring hydro waves operations jobs climate core)
 workability_stage(report DEPENDS study workability operations dp jobs climate plot core)
 
 # The executable: src/cli/*.cpp, one file per command; each file registers itself.

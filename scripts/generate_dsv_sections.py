@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 # Generates vessels/dsv-80/sections.csv and vessels/dsv-110/sections.csv (docs/formats/vessel.md,
-# "The DSV hulls"). Usage: generate_dsv_sections.py LPP B T OUT.csv
+# "The DSV hulls"). Usage: generate_dsv_sections.py LPP B T OUT.csv [CB] [KIND]
+# CB (default 0.70) is the block coefficient the forward waterline exponent is tuned to; KIND
+# (default "offshore support vessel") names the ship in the file's header.
 # Generates the DSV hull offsets (see docs/formats/vessel.md, "The shipped vessels").
 import math, sys
 def sigma(m):  # area coefficient of the quarter superellipse (y/b)^m + (1-zeta)^m = 1
@@ -37,6 +39,8 @@ def area(pts):
         y1,z1=poly[k]; y2,z2=poly[(k+1)%len(poly)]
         a+=y1*z2-y2*z1
     return abs(a)
+CB = float(sys.argv[5]) if len(sys.argv) > 5 else 0.70
+KIND = sys.argv[6] if len(sys.argv) > 6 else "offshore support vessel"
 def cb(p_f, L=80.0,B=16.2,T=4.4):
     xs=[(s-10)/20*L for s in STATIONS]
     A=[area(offsets(s,p_f,B,T)) for s in STATIONS]
@@ -45,16 +49,16 @@ def cb(p_f, L=80.0,B=16.2,T=4.4):
 lo,hi=0.5,4.0
 for _ in range(80):
     mid=0.5*(lo+hi)
-    if cb(mid)[0] < 0.70: lo=mid
+    if cb(mid)[0] < CB: lo=mid
     else: hi=mid
 p_f=0.5*(lo+hi)
 print("p_f",p_f,"Cb,Cm",cb(p_f), file=sys.stderr)
 L,B,T,out=float(sys.argv[1]),float(sys.argv[2]),float(sys.argv[3]),sys.argv[4]
 print("Cb at these dims",cb(p_f,L,B,T),file=sys.stderr)
 with open(out,"w") as f:
-    f.write("# Hull offsets, %g m offshore support vessel (Lpp %g m, B %g m, T %g m); generated from the\n"%(L,L,B,T))
+    f.write("# Hull offsets, %g m %s (Lpp %g m, B %g m, T %g m); generated from the\n"%(L,KIND,L,B,T))
     f.write("# section family of docs/formats/vessel.md (superellipse sections, exponent m(station)),\n")
-    f.write("# waterline exponent forward p_f = %.6f tuned for Cb = 0.70. Station 0 = AP, 20 = FP.\n"%p_f)
+    f.write("# waterline exponent forward p_f = %.6f tuned for Cb = %.2f. Station 0 = AP, 20 = FP.\n"%(p_f,CB))
     f.write("station,height_above_keel_m,half_breadth_m\n")
     for s in STATIONS:
         for h,y in offsets(s,p_f,B,T):

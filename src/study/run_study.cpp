@@ -9,6 +9,7 @@
 #include "core/degrees.hpp"
 #include "core/error.hpp"
 #include "operations/step_limits.hpp"
+#include "study/berthed_vessel.hpp"
 #include "study/limits_run.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/heading_policy.hpp"
@@ -172,6 +173,19 @@ StudyResult run_study(const StudySpec& spec, const Progress& progress) {
     vr.notes = responses.notes;
     operability::CriteriaSet set = base_criteria;
     operability::resolve_points(set, responses.points);
+    if (!vs.berth.empty()) {
+      // A berthed ship: its responses on a grid spanning every period the study asks for.
+      std::vector<double> need;
+      if (result.scatter_climate) need = result.scatter_climate->scatter->tz_centre_s;
+      for (const JobClimate* c : {result.job_climate ? &*result.job_climate : nullptr,
+                                  result.operation_climate ? &*result.operation_climate : nullptr})
+        if (c) {
+          const auto p = job_limit_periods(*c);
+          need.insert(need.end(), p.begin(), p.end());
+        }
+      add_berthed_model(vs, spec, need, set, responses, progress);
+      vr.notes = responses.notes;
+    }
 
     if (result.scatter_climate) {
       progress.say(fmt::format("study: {}: limiting Hs on the scatter diagram ...", vs.name));

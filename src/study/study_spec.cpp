@@ -85,7 +85,7 @@ void read_heading_policy(const TomlTable& t, const std::string& path, operabilit
 StudySpec read_study(const std::string& path) {
   const auto t = TomlTable::read_file(path);
   t.check_keys({"name", "description", "criteria", "headings_deg", "heading_weights", "heading_policy", "vessel_heading_deg",
-                "rank_by", "currency", "spectrum", "vessel", "scatter", "job", "operation"});
+                "rank_by", "currency", "spectrum", "vessel", "scatter", "job", "operation", "moored"});
   StudySpec s;
   s.file = path;
   s.name = checked_file_name(t.string("name"), path, "field name");
@@ -137,7 +137,7 @@ StudySpec read_study(const std::string& path) {
   }
   for (const auto& v : t.tables("vessel")) {
     v.check_keys({"name", "folder", "raos", "wamit", "capytaine", "points_from", "hydrodynamics", "heading_policy",
-                  "vessel_heading_deg", "cost", "dp_power_case"});
+                  "vessel_heading_deg", "cost", "dp_power_case", "berth"});
     VesselSpec vs;
     vs.heading_policy = study_policy;
     vs.vessel_heading_deg_true = study_vessel_heading;
@@ -164,9 +164,50 @@ StudySpec read_study(const std::string& path) {
         throw InputError(path, "field " + v.field("dp_power_case"), "only a vessel folder has thrusters");
       vs.dp_power_case = *pc;
     }
+    if (auto b = v.optional_string("berth")) {
+      // A berthed ship: its motions come from the time domain, for long-crested
+      // Pierson-Moskowitz seas at the study's own headings (docs/formats/study.md, "Berthed vessels").
+      if (vs.source != VesselSource::vessel_folder && vs.source != VesselSource::wamit)
+        throw InputError(path, "field " + v.field("berth"), "a berthed vessel needs a vessel folder or a WAMIT case");
+      if (vs.heading_policy == operability::HeadingPolicy::geographic)
+        throw InputError(path, "field " + v.field("berth"), "a berthed ship lies at its quay: heading_policy cannot be geographic");
+      if (s.limits.shape != waves::SpectrumShape::pierson_moskowitz ||
+          s.limits.spreading.kind != waves::SpreadingKind::long_crested)
+        throw InputError(path, "field " + v.field("berth"),
+                         "the berth's time-domain grid is of long-crested Pierson-Moskowitz seas: [spectrum] must be shape = "
+                         "\"pierson-moskowitz\" without spreading");
+      vs.berth = v.resolve(*b);
+    }
     s.vessels.push_back(vs);
   }
   if (s.vessels.empty()) throw InputError(path, "vessel", "no [[vessel]] entries");
+  if (auto m = t.optional_table("moored")) {
+    m->check_keys({"tz_s", "hs_m", "duration_h", "seed", "second_order", "check_points"});
+    auto ascending = [&](const char* key) {
+      const std::vector<double> v = m->numbers(key);
+      if (v.empty() || v.size() > 50)
+        throw InputError(path, "field " + m->field(key), fmt::format("{} values; give 1 to 50", v.size()));
+      for (std::size_t i = 0; i < v.size(); ++i)
+        if (!(v[i] > 0.0) || (i > 0 && !(v[i] > v[i - 1])))
+          throw InputError(path, "field " + m->field(key), fmt::format("must be positive and ascending: {:g} at position {}", v[i], i + 1));
+      return v;
+    };
+    if (m->contains("tz_s")) s.moored.tz_s = ascending("tz_s");
+    if (m->contains("hs_m")) s.moored.hs_m = ascending("hs_m");
+    if (auto d = m->optional_number("duration_h")) {
+      if (!(*d >= 0.05 && *d <= 6.0)) throw InputError(path, "field " + m->field("duration_h"), fmt::format("{:g} h; give 0.05 to 6", *d));
+      s.moored.duration_h = *d;
+    }
+    if (auto sd = m->optional_integer("seed")) {
+      if (*sd < 0 || *sd > 4294967295LL) throw InputError(path, "field " + m->field("seed"), "must be 0 to 4294967295");
+      s.moored.seed = static_cast<unsigned>(*sd);
+    }
+    if (auto so = m->optional_boolean("second_order")) s.moored.second_order = *so;
+    if (auto cp = m->optional_integer("check_points")) {
+      if (*cp < 0 || *cp > 50) throw InputError(path, "field " + m->field("check_points"), "must be 0 to 50");
+      s.moored.check_points = static_cast<std::size_t>(*cp);
+    }
+  }
   if (auto sc = t.optional_table("scatter")) {
     sc->check_keys({"climate"});
     s.scatter_climate = sc->resolve(sc->string("climate"));

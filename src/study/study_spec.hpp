@@ -43,6 +43,20 @@ struct VesselSpec {
   /// Vessel folders with thrusters: the power case of their DP criteria (study key
   /// dp_power_case, a name in each thruster's power_case_kw); empty: power_kw.
   std::optional<std::string> dp_power_case;
+  /// A berth file (docs/formats/berth.md): the vessel is a ship at that berth, its responses
+  /// from time-domain runs on the study's [moored] grid (docs/mooring.md, "A moored vessel in
+  /// a study"); empty: a free-floating vessel.
+  std::string berth;
+};
+
+/// [moored]: the grid of sea states on which a berthed vessel's responses are simulated.
+struct MooredGridSpec {
+  std::vector<double> tz_s;  ///< empty: from the study's shortest to its longest period, every 1 s at most
+  std::vector<double> hs_m{0.25, 0.5, 1.0, 1.5, 2.0, 3.0};
+  double duration_h = 1.0;
+  unsigned seed = 1;
+  bool second_order = true;
+  std::size_t check_points = 4;
 };
 
 /// What the study ranks its vessels by (study key rank_by): the mean or P90 of the job's
@@ -88,6 +102,7 @@ struct StudySpec {
   std::string default_out;            ///< reports/out/<name> beside the study file
   RankBy rank_by = RankBy::p90_duration;  ///< default: P90 cost when every vessel has costs
   std::string currency = "EUR";       ///< the unit of every cost (a label; no conversion)
+  MooredGridSpec moored;              ///< for vessels with a berth
 };
 
 [[nodiscard]] StudySpec read_study(const std::string& path);

@@ -46,7 +46,7 @@ MooredShip moored_ship(const std::string& wamit, const std::string& folder, cons
   s.source = fmt::format("vessel {} ({}; {:g} to 3.0 rad/s every {:g} rad/s; {})", v.name, hydro::to_string(v.hydrodynamics.method),
                          step, step,
                          panel ? "mean drift in surge and sway by the panel method's far field, with potential-flow motions"
-                               : "strip theory gives no mean drift, so no second order");
+                               : "strip theory gives no mean drift: the second order is the bound long waves alone");
   return s;
 }
 

@@ -1,0 +1,70 @@
+#include "study/berthed_vessel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "mooring/io/berth_reader.hpp"
+#include "mooring/io/moored_ship.hpp"
+#include "mooring/moored_response_grid.hpp"
+
+namespace workability::study {
+
+std::vector<double> default_moored_periods(const std::vector<double>& need) {
+  if (need.empty()) return {};
+  const auto [lo, hi] = std::minmax_element(need.begin(), need.end());
+  if (!(*hi > *lo)) return {*lo};
+  const auto steps = static_cast<std::size_t>(std::ceil((*hi - *lo) / 1.0 - 1e-9));
+  std::vector<double> out;
+  for (std::size_t k = 0; k <= steps; ++k) out.push_back(*lo + (*hi - *lo) * static_cast<double>(k) / static_cast<double>(steps));
+  return out;
+}
+
+void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::vector<double>& need,
+                       const operability::CriteriaSet& set, VesselResponses& responses, const Progress& progress) {
+  mooring::require_moored_criteria(set);
+  const mooring::Berth berth = mooring::read_berth(vs.berth);
+  const bool wamit = vs.source == VesselSource::wamit;
+  const mooring::MooredShip ship =
+      mooring::moored_ship(wamit ? vs.path : std::string(), wamit ? std::string() : vs.path, spec.heading_rad, berth, vs.berth, progress);
+  mooring::MooredGridRequest r;
+  r.headings_rad = spec.heading_rad;
+  r.tz_s = spec.moored.tz_s.empty() ? default_moored_periods(need) : spec.moored.tz_s;
+  r.hs_m = spec.moored.hs_m;
+  r.duration_s = spec.moored.duration_h * 3600.0;
+  r.seed = spec.moored.seed;
+  r.second_order = spec.moored.second_order;
+  r.check_points = spec.moored.check_points;
+  auto grid = std::make_shared<const mooring::MooredResponseGrid>(mooring::moored_response_grid(ship.db, berth, r, progress));
+  responses.notes.push_back(fmt::format("{}: at berth {} ({}), {:g} m of water, {} lines, {} fenders; ship: {}", vs.name,
+                                        berth.name, vs.berth, berth.water_depth_m, berth.lines.size(), berth.fenders.size(),
+                                        ship.source));
+  for (const auto& n : grid->notes) responses.notes.push_back(vs.name + ": " + n);
+  // The checks in the criteria's terms: the interpolation's error in each criterion's statistic
+  // as a share of its limit.
+  double worst = -1.0;
+  std::string where;
+  for (const auto& ch : grid->checks)
+    for (const auto& c : set.criteria) {
+      if (ch.dof != static_cast<int>(c.dof)) continue;
+      const double factor = c.statistic.statistic == waves::Statistic::significant ? 2.0
+                            : c.statistic.statistic == waves::Statistic::rms      ? 1.0
+                                                                                  : 2.0 * std::sqrt(2.0);
+      const double e = factor * std::abs(ch.interpolated - ch.direct) / c.stop_limit;
+      if (e > worst) {
+        worst = e;
+        where = fmt::format("{} at Tz {:g} s, Hs {:g} m", c.name, ch.tz_s, ch.hs_m);
+      }
+    }
+  if (worst >= 0.0)
+    responses.notes.push_back(fmt::format("{}: the grid's interpolation error at its check points is at most {:.1f} % of a "
+                                          "criterion's limit ({})",
+                                          vs.name, 100.0 * worst, where));
+  responses.notes.push_back(vs.name + ": every criterion from the time domain at the berth (its RAOs are the free-floating ship's, "
+                                      "used for nothing else)");
+  responses.models.insert(responses.models.begin(), mooring::moored_model(grid));
+}
+
+}  // namespace workability::study

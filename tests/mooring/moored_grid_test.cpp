@@ -1,0 +1,105 @@
+// A berthed ship's responses on a grid of sea states (docs/mooring.md, "A moored vessel in a
+// study"): on a linear system (the tanker on four taut lines, first order) each statistic is
+// proportional to Hs with the same phases, so the interpolation per metre of Hs is exact and the
+// study's limit search, fed by the grid, must find the limit over the unit sea's statistic.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "hydro/io/wamit.hpp"
+#include "mooring/moored_response_grid.hpp"
+#include "mooring/moored_run.hpp"
+#include "response/equations_of_motion.hpp"
+#include "test_support.hpp"
+
+namespace mooring = workability::mooring;
+namespace hydro = workability::hydro;
+namespace op = workability::operability;
+constexpr double pi = std::numbers::pi;
+
+namespace {
+mooring::Berth four_lines() {
+  mooring::Berth berth;
+  berth.name = "four lines";
+  berth.water_depth_m = 30.0;
+  for (double side : {-1.0, 1.0})
+    for (double end : {-1.0, 1.0}) {
+      mooring::MooringLine l;
+      l.name = "l";
+      l.fairlead_body_m = {end * 120.0, side * 10.0, 0.0};
+      l.bollard_earth_m = {end * 222.0, side * 10.0, 0.0};
+      l.unstretched_length_m = 100.0;
+      l.axial_stiffness_n = 6.2e7;
+      l.breaking_load_n = 5e6;
+      berth.lines.push_back(l);
+    }
+  return berth;
+}
+}  // namespace
+
+TEST(MooredGrid, LinearSystemInterpolatesExactlyInHsAndFeedsTheLimitSearch) {
+  WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
+  const auto db = hydro::read_wamit((workability::test::shared_data() / "hydro/wamit-tanker/tanker").string());
+  const mooring::Berth berth = four_lines();
+  mooring::MooredGridRequest r;
+  r.headings_rad = {pi};
+  r.tz_s = {6.0, 8.0};
+  r.hs_m = {1.0, 2.0};
+  r.duration_s = 1200.0;
+  r.second_order = false;
+  r.check_points = 1;
+  const auto grid = std::make_shared<const mooring::MooredResponseGrid>(
+      mooring::moored_response_grid(db, berth, r, workability::Progress{true}));
+  ASSERT_EQ(grid->values.size(), 4u);
+  // Linear: the values at 2 m are twice those at 1 m.
+  for (std::size_t it = 0; it < 2; ++it)
+    for (int d : {0, 2, 4}) EXPECT_NEAR(grid->values[it * 2 + 1].std[d] / grid->values[it * 2].std[d], 2.0, 2e-3) << d;
+  // Per metre of Hs, interpolation reproduces any Hs exactly, below and above the grid too.
+  for (double hs : {0.3, 1.37, 2.8}) {
+    bool extrapolated = false;
+    const auto v = grid->at(pi, 6.0, hs, &extrapolated);
+    ASSERT_TRUE(v.has_value());
+    EXPECT_NEAR(v->std[0], hs * grid->values[0].std[0], 2e-3 * hs * grid->values[0].std[0]);
+    EXPECT_EQ(extrapolated, hs > 2.0);
+  }
+  EXPECT_FALSE(grid->at(pi / 2, 6.0, 1.0).has_value());  // not a grid heading
+  // The check point lies midway in Tz and Hs; in Hs it is exact, so its error is Tz's.
+  ASSERT_FALSE(grid->checks.empty());
+  EXPECT_DOUBLE_EQ(grid->checks.front().tz_s, 7.0);
+  EXPECT_DOUBLE_EQ(grid->checks.front().hs_m, 1.5);
+
+  // The study's limit search on the grid's model: characteristic surge 0.3 m.
+  op::CriteriaSet set;
+  set.file = "test";
+  op::Criterion c;
+  c.name = "surge";
+  c.response = op::Response::motion;
+  c.dof = hydro::Dof::surge;
+  c.statistic.statistic = workability::waves::Statistic::characteristic;
+  c.stop_limit = c.resume_limit = 0.3;
+  c.unit = "m";
+  set.criteria.push_back(c);
+  EXPECT_NO_THROW(mooring::require_moored_criteria(set));
+  const auto raos = workability::response::solve_raos(db);
+  op::LimitOptions options;
+  const op::LimitTable table = op::limiting_hs(raos, set, {pi}, {6.0, 8.0}, options, {mooring::moored_model(grid)});
+  for (std::size_t ip = 0; ip < 2; ++ip) {
+    mooring::MooredSeaState sea;
+    sea.hs_m = 1.0;
+    sea.tp_s = 1.4049 * table.period_s[ip];
+    sea.heading_rad = pi;
+    sea.duration_s = r.duration_s;
+    sea.second_order = false;
+    const auto run = mooring::run_moored(db, berth, sea, 0.5);
+    const double expected = 0.3 / (2.0 * std::sqrt(2.0) * run.statistics[0].std);
+    const double got = table.stop_hs_m[table.index(0, ip, 0)];
+    std::printf("grid limit at Tz %.0f s: %.4f m, direct %.4f m\n", table.period_s[ip], got, expected);
+    EXPECT_NEAR(got, expected, 0.01 * expected);
+  }
+  // An MPM criterion is not the grid's to answer.
+  set.criteria[0].statistic.statistic = workability::waves::Statistic::mpm_n;
+  EXPECT_THROW(mooring::require_moored_criteria(set), workability::InputError);
+}
