@@ -16,6 +16,7 @@
 
 #include "cli/command.hpp"
 #include "core/csv.hpp"
+#include "core/error.hpp"
 #include "core/output_folder.hpp"
 #include "mooring/berth_limits.hpp"
 #include "mooring/io/berth_criteria.hpp"
@@ -39,7 +40,15 @@ void run_berth_limits(const BerthLimitsOptions& o, const workability::Progress& 
   constexpr double deg = std::numbers::pi / 180.0;
   const mooring::Berth berth = mooring::read_berth(o.berth);
   mooring::BerthCriteria criteria = o.criteria;
-  if (!o.criteria_file.empty()) criteria.motions = mooring::berth_motion_criteria(operability::read_criteria(o.criteria_file));
+  if (!o.criteria_file.empty()) {
+    const mooring::BerthCriteria from_file = mooring::berth_criteria(operability::read_criteria(o.criteria_file));
+    criteria.motions = from_file.motions;
+    if (from_file.max_line_utilisation > 0.0) {
+      if (criteria.max_line_utilisation > 0.0)
+        throw InputError("--max-line-utilisation", "", "the criteria file already limits the line utilisation; give one of the two");
+      criteria.max_line_utilisation = from_file.max_line_utilisation;
+    }
+  }
   mooring::BerthLimitRequest r;
   r.tz_s = csv::parse_number_grid(o.tz, "--tz", 50, "periods in s");
   for (double h : csv::parse_number_grid(o.headings, "--heading-deg", mooring::max_berth_headings, "directions in deg"))

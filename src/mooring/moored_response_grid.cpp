@@ -183,7 +183,7 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
   return g;
 }
 
-void require_moored_criteria(const operability::CriteriaSet& set) { (void)berth_motion_criteria(set); }
+void require_moored_criteria(const operability::CriteriaSet& set) { (void)berth_criteria(set); }
 
 namespace {
 class MooredModel final : public operability::SeaStateModel {
@@ -192,7 +192,8 @@ class MooredModel final : public operability::SeaStateModel {
 
   std::optional<double> statistic(const operability::Criterion& c, double heading_rad, const waves::Spectrum& s,
                                   std::vector<std::string>& messages) const override {
-    if (c.response != operability::Response::motion) return std::nullopt;
+    if (c.response != operability::Response::motion && c.response != operability::Response::line_utilisation)
+      return std::nullopt;
     // The spectrum's own Tz (the DNV relation, Tp / Tz = 1.40492 for Pierson-Moskowitz: the
     // grid's 1.4049 to 1e-5).
     const double tz = s.tz_s();
@@ -205,6 +206,7 @@ class MooredModel final : public operability::SeaStateModel {
     if (extrapolated)
       messages.push_back(fmt::format("moored grid: Hs above the grid's {:g} m: responses per metre of Hs held from there",
                                      grid_->hs_m.back()));
+    if (c.response == operability::Response::line_utilisation) return v->line_utilisation;  // record-max
     const double sigma = v->std[static_cast<std::size_t>(c.dof)];
     switch (c.statistic.statistic) {
       case waves::Statistic::significant: return 2.0 * sigma;

@@ -65,8 +65,9 @@ struct MooredResponseGrid {
                                                       const MooredGridRequest& request, const Progress& progress);
 
 /// The grid as a sea-state model: it answers every rigid-body motion criterion with statistic
-/// significant (2 std), characteristic (2 sqrt(2) std) or rms, for Pierson-Moskowitz spectra at
-/// the grid's headings. A sea state beyond the grid's periods takes the nearest period's
+/// significant (2 std), characteristic (2 sqrt(2) std) or rms, and line-utilisation (the worst
+/// line's max tension over breaking load in the record), for Pierson-Moskowitz spectra at the
+/// grid's headings. A sea state beyond the grid's periods takes the nearest period's
 /// responses, and above its largest Hs the responses per metre of Hs held there; each says so
 /// in a message (the study's notes count them).
 [[nodiscard]] std::shared_ptr<const operability::SeaStateModel> moored_model(std::shared_ptr<const MooredResponseGrid> grid);

@@ -48,8 +48,10 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
   std::string where;
   for (const auto& ch : grid->checks)
     for (const auto& c : set.criteria) {
-      if (ch.dof != static_cast<int>(c.dof)) continue;
-      const double factor = c.statistic.statistic == waves::Statistic::significant ? 2.0
+      const bool line = c.response == operability::Response::line_utilisation;
+      if (line ? ch.dof != -1 : (ch.dof < 0 || ch.dof != static_cast<int>(c.dof))) continue;
+      const double factor = line                                                    ? 1.0
+                            : c.statistic.statistic == waves::Statistic::significant ? 2.0
                             : c.statistic.statistic == waves::Statistic::rms      ? 1.0
                                                                                   : 2.0 * std::sqrt(2.0);
       const double e = factor * std::abs(ch.interpolated - ch.direct) / c.stop_limit;

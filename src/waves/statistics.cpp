@@ -275,6 +275,7 @@ const char* to_string(Statistic statistic) {
     case Statistic::characteristic: return "characteristic";
     case Statistic::rms: return "rms";
     case Statistic::quasi_static: return "quasi-static";
+    case Statistic::record_max: return "record-max";
   }
   return "?";
 }
@@ -282,11 +283,11 @@ const char* to_string(Statistic statistic) {
 Statistic parse_statistic(std::string_view text, const std::string& file, const std::string& where) {
   const std::string s = detail::lower(text);
   for (auto st : {Statistic::mpm_n, Statistic::mpm_duration, Statistic::significant, Statistic::characteristic,
-                  Statistic::rms, Statistic::quasi_static})
+                  Statistic::rms, Statistic::quasi_static, Statistic::record_max})
     if (s == to_string(st)) return st;
   throw InputError(file, where,
                    fmt::format("unknown statistic '{}': expected one of mpm-n, mpm-duration, significant, "
-                               "characteristic, rms, quasi-static",
+                               "characteristic, rms, quasi-static, record-max",
                                text));
 }
 
@@ -307,9 +308,10 @@ double statistic_value(const StatisticSpec& spec, const SpectralMoments& m) {
     case Statistic::significant: return significant_amplitude(m);
     case Statistic::characteristic: return characteristic_amplitude(m);
     case Statistic::rms: return m.sigma();
-    case Statistic::quasi_static: break;
+    case Statistic::quasi_static:
+    case Statistic::record_max: break;
   }
-  throw std::invalid_argument("quasi-static is the value of a quasi-static check, not a statistic of a spectrum");
+  throw std::invalid_argument(std::string(to_string(spec.statistic)) + " is not a statistic of a spectrum");
 }
 
 std::string describe(const StatisticSpec& s) {
@@ -321,6 +323,7 @@ std::string describe(const StatisticSpec& s) {
     case Statistic::characteristic: return "characteristic (2 sqrt(2) sigma)";
     case Statistic::rms: return "rms (sigma)";
     case Statistic::quasi_static: return "quasi-static (under the mean loads of the sea state)";
+    case Statistic::record_max: return "record-max (the largest value over a simulated record)";
   }
   return to_string(s.statistic);
 }

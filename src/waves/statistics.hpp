@@ -171,8 +171,11 @@ enum class Statistic {
   /// Not a statistic of a response spectrum: the value of a quasi-static check in the sea state
   /// (the thrusters' utilisation under the mean loads). Only responses computed that way take it.
   quasi_static,
+  /// Not a statistic of a response spectrum either: the largest value over a simulated record
+  /// (time-domain responses, such as a berthed ship's line tensions).
+  record_max,
 };
-/// "mpm-n", "mpm-duration", "significant", "characteristic", "rms", "quasi-static".
+/// "mpm-n", "mpm-duration", "significant", "characteristic", "rms", "quasi-static", "record-max".
 [[nodiscard]] const char* to_string(Statistic statistic);
 /// Accepts the names of to_string (case-insensitive); throws InputError(file, where, ...) listing them.
 [[nodiscard]] Statistic parse_statistic(std::string_view text, const std::string& file, const std::string& where);
@@ -191,7 +194,7 @@ struct StatisticSpec {
 
 /// The statistic's value [unit] for a response with moments m. mpm_duration needs m.m2 > 0.
 /// Throws std::invalid_argument when spec is invalid or (mpm_duration) N = T / Tz <= 1, and
-/// for quasi_static, which no spectrum gives.
+/// for quasi_static and record_max, which no spectrum gives.
 [[nodiscard]] double statistic_value(const StatisticSpec& spec, const SpectralMoments& m);
 
 }  // namespace workability::waves

@@ -28,6 +28,7 @@ enum class Response {
   moonpool_relative_motion,     ///< water column in the moonpool relative to the ship (needs a moonpool model)
   dp_excursion,                 ///< low-frequency horizontal excursion on DP, the larger of surge and sway (needs thrusters)
   dp_utilisation,               ///< thrust utilisation under the mean loads, quasi-static (needs thrusters)
+  line_utilisation,             ///< a berthed ship's worst line, max tension / breaking load over the record (needs a berth)
 };
 [[nodiscard]] const char* to_string(Response r);
 

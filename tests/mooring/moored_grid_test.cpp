@@ -14,6 +14,7 @@
 #include "mooring/moored_run.hpp"
 #include "response/equations_of_motion.hpp"
 #include "test_support.hpp"
+#include "waves/spectrum.hpp"
 
 namespace mooring = workability::mooring;
 namespace hydro = workability::hydro;
@@ -99,6 +100,26 @@ TEST(MooredGrid, LinearSystemInterpolatesExactlyInHsAndFeedsTheLimitSearch) {
     std::printf("grid limit at Tz %.0f s: %.4f m, direct %.4f m\n", table.period_s[ip], got, expected);
     EXPECT_NEAR(got, expected, 0.01 * expected);
   }
+  // The worst line's utilisation through the same model: the value the grid holds.
+  op::Criterion line;
+  line.name = "lines";
+  line.response = op::Response::line_utilisation;
+  line.statistic.statistic = workability::waves::Statistic::record_max;
+  line.stop_limit = line.resume_limit = 0.5;
+  line.unit = "fraction";
+  std::vector<std::string> said;
+  const auto unit_sea = workability::waves::make_spectrum([] {
+    workability::waves::SpectrumParameters p;
+    p.shape = workability::waves::SpectrumShape::pierson_moskowitz;
+    p.hs_m = 2.0;
+    p.period_s = 6.0;
+    p.period_kind = workability::waves::PeriodKind::tz;
+    return p;
+  }());
+  const auto u = mooring::moored_model(grid)->statistic(line, pi, unit_sea, said);
+  ASSERT_TRUE(u.has_value());
+  EXPECT_NEAR(*u, grid->values[1].line_utilisation, 1e-4 * grid->values[1].line_utilisation);
+  EXPECT_TRUE(said.empty());
   // An MPM criterion is not the grid's to answer.
   set.criteria[0].statistic.statistic = workability::waves::Statistic::mpm_n;
   EXPECT_THROW(mooring::require_moored_criteria(set), workability::InputError);

@@ -173,6 +173,13 @@ TEST(CriteriaReader, ShippedSetsParse) {
   EXPECT_FALSE(operability::is_linear_rao_response(operability::Response::dp_excursion));
   EXPECT_DOUBLE_EQ(one_criterion("response = 'dp-utilisation'\nstatistic = 'quasi-static'\nstop = 80\nunit = '%'\n")
                        .criteria[0].stop_limit, 0.8);
+  // A berth's worst line: Sea21's container motions and the line utilisation over the record.
+  const auto lines = operability::read_criteria((test::source_dir() / "criteria/sea21-container-lines.toml").string());
+  ASSERT_EQ(lines.criteria.size(), 7u);
+  EXPECT_EQ(lines.criteria[6].response, operability::Response::line_utilisation);
+  EXPECT_EQ(lines.criteria[6].statistic.statistic, waves::Statistic::record_max);
+  EXPECT_DOUBLE_EQ(lines.criteria[6].stop_limit, 0.5);
+  EXPECT_FALSE(operability::is_linear_rao_response(operability::Response::line_utilisation));
 }
 
 TEST(CriteriaReader, BadCriteriaGetOneLineNamingTheField) {
@@ -204,6 +211,11 @@ TEST(CriteriaReader, BadCriteriaGetOneLineNamingTheField) {
             std::string::npos);
   EXPECT_NE(message("response = 'dp-utilisation'\nstatistic = 'quasi-static'\nstop = 1\nunit = 'm'\n").find("accepted: fraction, %"),
             std::string::npos);
+  EXPECT_EQ(message("response = 'line-utilisation'\nstatistic = 'mpm-n'\nstop = 0.5\nunit = 'fraction'\n"),
+            "test.toml: criterion c, field statistic: line-utilisation is the largest over the simulated record: statistic = "
+            "\"record-max\"");
+  EXPECT_EQ(message("response = 'surge'\nstatistic = 'record-max'\nstop = 1\nunit = 'm'\n"),
+            "test.toml: criterion c, field statistic: record-max is for line-utilisation only");
   EXPECT_THROW((void)operability::read_criteria("/nonexistent.toml"), InputError);
 }
 

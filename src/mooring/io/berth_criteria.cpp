@@ -6,14 +6,18 @@
 
 namespace workability::mooring {
 
-std::vector<MotionCriterion> berth_motion_criteria(const operability::CriteriaSet& set) {
-  std::vector<MotionCriterion> out;
+BerthCriteria berth_criteria(const operability::CriteriaSet& set) {
+  BerthCriteria out;
   for (std::size_t i = 0; i < set.criteria.size(); ++i) {
     const operability::Criterion& c = set.criteria[i];
     const std::string where = fmt::format("field criterion[{}]", i);
+    if (c.response == operability::Response::line_utilisation) {
+      out.max_line_utilisation = c.stop_limit;  // the reader holds its statistic to record-max
+      continue;
+    }
     if (c.response != operability::Response::motion)
       throw InputError(set.file, where + ".response",
-                       fmt::format("criterion \"{}\": a berth takes rigid-body motions (surge .. yaw) only", c.name));
+                       fmt::format("criterion \"{}\": a berth takes rigid-body motions (surge .. yaw) and line-utilisation only", c.name));
     const waves::Statistic s = c.statistic.statistic;
     if (s != waves::Statistic::significant && s != waves::Statistic::characteristic && s != waves::Statistic::rms)
       throw InputError(set.file, where + ".statistic",
@@ -23,7 +27,7 @@ std::vector<MotionCriterion> berth_motion_criteria(const operability::CriteriaSe
     m.dof = static_cast<int>(c.dof);
     m.statistic = s;
     m.limit = c.stop_limit;
-    out.push_back(m);
+    out.motions.push_back(m);
   }
   return out;
 }
