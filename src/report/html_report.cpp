@@ -220,6 +220,8 @@ std::string verdict(const study::StudyResult& r, const std::vector<study::Ranked
     const auto& x = ranking[k];
     if (x.rank != 1 || (k > 0 && ranking[k - 1].start_month == x.start_month)) continue;
     ++groups;
+    // A shared first place is a tie, said below, not a win.
+    if (k + 1 < ranking.size() && ranking[k + 1].start_month == x.start_month && ranking[k + 1].rank == 1) continue;
     Wins& w = wins[x.vessel];
     w.months.push_back(x.start_month);
     w.value_lo = std::min(w.value_lo, x.value);
@@ -251,20 +253,30 @@ std::string verdict(const study::StudyResult& r, const std::vector<study::Ranked
                                                     : fmt::format(", {:.1f} % to {:.1f} % below the next vessel", w.margin_lo, w.margin_hi));
     s += "<p class=\"answer\">" + line + ".</p>\n";
   }
-  // Vessels that tie: equal values are rarely a coincidence (notes.txt says why when their job
-  // limits agree).
+  // Vessels that tie for first place: equal values are rarely a coincidence (notes.txt says why
+  // when their job limits agree). One sentence per set of tied vessels, with its start months.
+  std::vector<std::pair<std::string, std::vector<unsigned>>> ties;
   for (std::size_t k = 0; k + 1 < ranking.size(); ++k) {
     const auto& x = ranking[k];
-    const auto& y = ranking[k + 1];
-    if (x.start_month != y.start_month || x.rank != y.rank) continue;
-    if (k > 0 && ranking[k - 1].start_month == x.start_month && ranking[k - 1].rank == x.rank) continue;
+    if (x.rank != 1 || (k > 0 && ranking[k - 1].start_month == x.start_month)) continue;
     std::string names = r.vessels[x.vessel].name;
-    for (std::size_t j = k + 1; j < ranking.size() && ranking[j].start_month == x.start_month && ranking[j].rank == x.rank; ++j)
+    std::size_t tied = 1;
+    for (std::size_t j = k + 1; j < ranking.size() && ranking[j].start_month == x.start_month && ranking[j].rank == 1; ++j, ++tied)
       names += " and " + r.vessels[ranking[j].vessel].name;
-    s += "<p>" + xml_escape(fmt::format("{} tie on {}{} (the notes say why when their job limits agree).", names, objective,
-                                        x.start_month ? " for a start in " + month_label(x.start_month) : std::string())) +
+    if (tied < 2) continue;
+    auto it = std::find_if(ties.begin(), ties.end(), [&](const auto& t) { return t.first == names; });
+    if (it == ties.end()) {
+      ties.emplace_back(names, std::vector<unsigned>{});
+      it = ties.end() - 1;
+    }
+    it->second.push_back(x.start_month);
+  }
+  for (const auto& [names, months] : ties) {
+    std::string when;
+    for (unsigned m : months)
+      if (m) when += (when.empty() ? (months.size() > 1 ? " for starts in " : " for a start in ") : ", ") + month_label(m);
+    s += "<p>" + xml_escape(fmt::format("{} tie on {}{} (the notes say why when their job limits agree).", names, objective, when)) +
          "</p>\n";
-    if (!r.spec.job.start_months.empty()) break;  // once is enough for a table by month
   }
   if (cost) {
     // The same start months by P90 duration: a faster vessel may still cost more.

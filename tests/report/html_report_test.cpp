@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/output_folder.hpp"
+#include "core/text_file.hpp"
 #include "report/html_report.hpp"
 #include "report/study_report.hpp"
 #include "study/ranking.hpp"
@@ -173,4 +174,28 @@ TEST(HtmlReport, TheOperationSectionHoldsEachVesselsOwnLimitsAndDurations) {
   const std::string csv = test::read_file(t.out / "study_operation_summary.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 24);
   EXPECT_NE(csv.find("lift_limit_hs_m,diving_limit_hs_m"), std::string::npos);
+}
+
+TEST(HtmlReport, VesselsThatTieForFirstAreSaidToTieNotToWin) {
+  // The same ship at the same berth under two names: every start month is a tie, and the answer
+  // says so once, with the months, instead of naming a winner "0.0 % below" the other.
+  const auto dir = test::temporary_folder("tie_report");
+  const auto f = test::write_file(
+      dir / "tie.toml",
+      fmt::format("name = 'tie'\ncriteria = '{0}/criteria/sea21-container.toml'\nheadings_deg = [150]\n"
+                  "[moored]\ntz_s = [4.0, 6.0]\nhs_m = [0.5, 1.0]\nduration_h = 0.05\ncheck_points = 0\n"
+                  "[[vessel]]\nname = 'a'\nfolder = '{0}/vessels/container-294'\nberth = '{0}/berths/container-nylon.toml'\n"
+                  "[[vessel]]\nname = 'b'\nfolder = '{0}/vessels/container-294'\nberth = '{0}/berths/container-nylon.toml'\n"
+                  "[job]\nclimate = '{0}/climates/northsea-nora3-2000'\nhours = 12\npenalty = 'none'\nmethod = 'exact'\n"
+                  "start_month = [1, 7]\n",
+                  test::source_dir().string()));
+  const auto r = study::run_study(study::read_study(f.string()), Progress{true});
+  const auto out = dir / "out";
+  std::filesystem::remove_all(out);
+  OutputFolder folder(out.string());
+  report::write_study(r, folder);
+  folder.commit();
+  const std::string html = read_text_file((out / "report.html").string());
+  EXPECT_EQ(html.find("has the lowest"), std::string::npos);
+  EXPECT_NE(html.find("a and b tie on P90 duration for starts in Jan, Jul"), std::string::npos);
 }
