@@ -104,7 +104,7 @@ void Cummins_Tanker_3h_Berthed_10Lines_4Fenders(benchmark::State& state) {
   for (auto _ : state) {
     if (bound)
       comps.long_waves = mooring::bound_long_waves(mooring::long_wave_body(db), comps.omega_rad_s, comps.amplitude_m,
-                                                   comps.phase_rad, db.heading_rad[13], 15.0);
+                                                   comps.phase_rad, {db.heading_rad[13]}, 15.0);
     benchmark::DoNotOptimize(mooring::simulate_cummins(model, comps, o).displacement.data());
   }
   state.counters["long_wave_pairs"] = static_cast<double>(comps.long_waves.size());

@@ -1,5 +1,6 @@
 // workability moored (--wamit PREFIX | --vessel DIR) --berth FILE --hs H --tp T --heading-deg B
-//                    [--duration-h 3] [--seed S] [--first-order-only] --out OUT
+//                    [--duration-h 3] [--seed S] [--first-order-only]
+//                    [--spreading cos-2s|cos-n --spreading-exponent E] --out OUT
 // One sea state at a berth in the time domain (docs/mooring.md, docs/formats/berth.md):
 //   OUT/moored_time_series.csv   motions [m, deg], line tensions and fender forces [kN] every 0.5 s
 //   OUT/moored_statistics.csv    per quantity: mean, std, significant, characteristic, min, max,
@@ -18,7 +19,8 @@
 namespace {
 
 struct MooredOptions {
-  std::string wamit, vessel, berth, out;
+  std::string wamit, vessel, berth, out, spreading = "long-crested";
+  double spreading_exponent = 2.0;
   double hs_m = 0.0, tp_s = 0.0, heading_deg = 0.0, duration_h = 3.0;
   unsigned seed = 1;
   bool first_order_only = false;
@@ -28,7 +30,15 @@ void run_moored_command(const MooredOptions& o, const workability::Progress& pro
   using namespace workability;
   constexpr double deg = std::numbers::pi / 180.0;
   const mooring::Berth berth = mooring::read_berth(o.berth);
-  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, {o.heading_deg * deg}, berth, o.berth, progress);
+  const waves::Spreading spreading{waves::parse_spreading_kind(o.spreading, "--spreading", ""), o.spreading_exponent};
+  throw_if_invalid(waves::validate(spreading), "--spreading-exponent", "");
+  // A short-crested sea needs the database on every heading, 0 to 180 deg (mirrored beyond).
+  std::vector<double> headings{o.heading_deg * deg};
+  if (spreading.kind != waves::SpreadingKind::long_crested) {
+    headings.clear();
+    for (int d = 0; d <= 180; d += 10) headings.push_back(d * deg);
+  }
+  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, headings, berth, o.berth, progress);
   const hydro::HydroDB& db = ship.db;
   const std::string& source = ship.source;
   mooring::MooredSeaState sea;
@@ -38,6 +48,7 @@ void run_moored_command(const MooredOptions& o, const workability::Progress& pro
   sea.duration_s = o.duration_h * 3600.0;
   sea.seed = o.seed;
   sea.second_order = !o.first_order_only;
+  sea.spreading = spreading;
   progress.say(fmt::format("moored: {} h at {} with {} lines and {} fenders ...", o.duration_h, berth.name,
                            berth.lines.size(), berth.fenders.size()));
   const mooring::MooredRun run = mooring::run_moored(db, berth, sea);
@@ -80,6 +91,9 @@ const bool registered = workability::cli::register_command(
           ->check(CLI::Range(0.01, 24.0));
       sub.add_option("--seed", o->seed, "Random phases' seed (default 1)");
       sub.add_flag("--first-order-only", o->first_order_only, "Leave out the mean and slowly varying drift");
+      sub.add_option("--spreading", o->spreading, "long-crested (default), cos-2s or cos-n: a short-crested sea about --heading-deg");
+      sub.add_option("--spreading-exponent", o->spreading_exponent, "s of cos-2s or n of cos-n (default 2)")
+          ->check(CLI::Range(0.1, 100.0));
       sub.add_option("--out", o->out, "Output folder")->required();
       return [o, &globals] { run_moored_command(*o, globals.progress()); };
     });

@@ -7,12 +7,17 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "core/interrupt.hpp"
 
 namespace workability::mooring {
@@ -174,6 +179,102 @@ WaveComponents wave_components(const hydro::HydroDB& db, std::size_t heading_ind
       }
       w.drift_per_amplitude_squared.push_back(d);
     }
+  }
+  return w;
+}
+
+namespace {
+/// The database's excitation and drift at (omega, heading): linear in frequency between the
+/// database's (none outside its range) and in heading between its headings, mirrored through
+/// y = 0 where the database holds 0..pi only.
+struct ComponentForce {
+  hydro::ComplexVector6 excitation = hydro::ComplexVector6::Zero();
+  hydro::Vector6 drift = hydro::Vector6::Zero();
+};
+ComponentForce force_at_direction(const hydro::HydroDB& db, double omega, double heading) {
+  ComponentForce out;
+  const auto& om = db.omega_rad_s;
+  if (omega < om.front() || omega > om.back()) return out;
+  std::size_t k = 1;
+  while (k + 1 < om.size() && om[k] < omega) ++k;
+  const double t = (omega - om[k - 1]) / (om[k] - om[k - 1]);
+  // The heading in [0, 2 pi); mirrored into [0, pi] when the database has no heading beyond pi.
+  double b = std::fmod(heading, 2.0 * std::numbers::pi);
+  if (b < 0.0) b += 2.0 * std::numbers::pi;
+  const auto& hb = db.heading_rad;
+  bool mirror = false;
+  if (b > hb.back() + 1e-9 && hb.back() <= std::numbers::pi + 1e-9 && hb.front() >= -1e-9) {
+    b = 2.0 * std::numbers::pi - b;
+    mirror = true;
+  }
+  if (b < hb.front() - 5.0 * std::numbers::pi / 180.0 || b > hb.back() + 5.0 * std::numbers::pi / 180.0)
+    throw InputError("--heading-deg", "",
+                     fmt::format("a short-crested sea reaches {:.0f} deg, beyond the database's headings ({:.0f} to {:.0f} deg)",
+                                 b * 180.0 / std::numbers::pi, hb.front() * 180.0 / std::numbers::pi,
+                                 hb.back() * 180.0 / std::numbers::pi));
+  std::size_t j = 1;
+  double u = 0.0;
+  if (hb.size() == 1) {
+    j = 0;
+  } else {
+    while (j + 1 < hb.size() && hb[j] < b) ++j;
+    u = std::clamp((b - hb[j - 1]) / (hb[j] - hb[j - 1]), 0.0, 1.0);
+  }
+  const std::size_t j0 = hb.size() == 1 ? 0 : j - 1, j1 = hb.size() == 1 ? 0 : j;
+  auto exc = [&](std::size_t iw, std::size_t ib) { return db.excitation_at(iw, ib); };
+  out.excitation = (1.0 - t) * ((1.0 - u) * exc(k - 1, j0) + u * exc(k - 1, j1)) + t * ((1.0 - u) * exc(k, j0) + u * exc(k, j1));
+  if (!db.mean_drift.empty()) {
+    const std::size_t nb = hb.size();
+    for (int dof : {0, 1, 5}) {
+      const double v[4] = {db.mean_drift[(k - 1) * nb + j0](dof), db.mean_drift[(k - 1) * nb + j1](dof),
+                           db.mean_drift[k * nb + j0](dof), db.mean_drift[k * nb + j1](dof)};
+      const bool nan = std::isnan(v[0]) || std::isnan(v[1]) || std::isnan(v[2]) || std::isnan(v[3]);
+      out.drift(dof) = nan ? 0.0 : (1.0 - t) * ((1.0 - u) * v[0] + u * v[1]) + t * ((1.0 - u) * v[2] + u * v[3]);
+    }
+  }
+  if (mirror)
+    for (int dof : {1, 3, 5}) {
+      out.excitation(dof) = -out.excitation(dof);
+      out.drift(dof) = -out.drift(dof);
+    }
+  return out;
+}
+}  // namespace
+
+WaveComponents wave_components_spread(const hydro::HydroDB& db, double mean_heading, const waves::Spreading& spreading,
+                                      const waves::Spectrum& spectrum, double omega_min, double omega_max, std::size_t count,
+                                      unsigned seed) {
+  if (spreading.kind == waves::SpreadingKind::long_crested) {
+    std::size_t ib = 0;
+    double gap = 1e9;
+    for (std::size_t k = 0; k < db.heading_count(); ++k) {
+      const double g = std::abs(std::remainder(db.heading_rad[k] - mean_heading, 2.0 * std::numbers::pi));
+      if (g < gap) {
+        gap = g;
+        ib = k;
+      }
+    }
+    return wave_components(db, ib, spectrum, omega_min, omega_max, count, seed);
+  }
+  // Frequencies, amplitudes and phases as a long-crested sea's (the same seed, the same
+  // sequence), then each component's direction drawn from the spreading by its inverse
+  // cumulative distribution on a 1-degree grid, from a stream of its own.
+  WaveComponents w = wave_components(db, 0, spectrum, omega_min, omega_max, count, seed);
+  std::vector<double> grid;
+  for (int d = -180; d < 180; ++d) grid.push_back(mean_heading + d * std::numbers::pi / 180.0);
+  const std::vector<double> weight = waves::direction_weights(spreading, mean_heading, grid);
+  std::vector<double> cdf(weight.size());
+  std::partial_sum(weight.begin(), weight.end(), cdf.begin());
+  std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ULL + 17U);
+  std::uniform_real_distribution<double> uniform(0.0, cdf.back());
+  for (std::size_t c = 0; c < w.omega_rad_s.size(); ++c) {
+    const double x = uniform(rng);
+    const auto it = std::lower_bound(cdf.begin(), cdf.end(), x);
+    const double beta = grid[static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - cdf.begin(), static_cast<std::ptrdiff_t>(grid.size()) - 1))];
+    w.heading_rad.push_back(beta);
+    const ComponentForce f = force_at_direction(db, w.omega_rad_s[c], beta);
+    w.force_per_amplitude[c] = f.excitation;
+    if (!w.drift_per_amplitude_squared.empty()) w.drift_per_amplitude_squared[c] = f.drift;
   }
   return w;
 }

@@ -12,6 +12,7 @@
 #include "mooring/lines.hpp"
 #include "mooring/long_waves.hpp"
 #include "mooring/retardation.hpp"
+#include "waves/sea_state.hpp"
 #include "waves/spectrum.hpp"
 
 namespace workability::mooring {
@@ -44,6 +45,8 @@ struct WaveComponents {
   /// Mean drift per amplitude squared [N/m^2, N m/m^2] at each component, surge, sway and yaw
   /// (the other DOF 0); empty without drift.
   std::vector<hydro::Vector6> drift_per_amplitude_squared;
+  /// Each component's propagation direction [rad] in a short-crested sea; empty: long-crested.
+  std::vector<double> heading_rad;
   /// Long waves (mooring/long_waves.hpp): bound long waves of these components, free long waves
   /// at the berth; each its force at t = 0. Tabulated every second, always added (the caller
   /// decides which to include).
@@ -52,6 +55,17 @@ struct WaveComponents {
 [[nodiscard]] WaveComponents wave_components(const hydro::HydroDB& db, std::size_t heading_index,
                                              const waves::Spectrum& spectrum, double omega_min, double omega_max,
                                              std::size_t count, unsigned seed);
+
+/// The same for a short-crested sea (docs/mooring.md, "Short-crested seas"): each component
+/// also draws its direction from the spreading about `mean_heading_rad`, and its force is the
+/// database's excitation at that direction, linear between the database's headings. A database
+/// computed for 0..180 deg only is mirrored for the other side (a hull symmetric port and
+/// starboard: sway, roll and yaw change sign). InputError (file "--heading-deg") when a drawn
+/// direction lies beyond the database's headings by more than 5 deg. Long-crested spreading
+/// gives wave_components at the nearest heading.
+[[nodiscard]] WaveComponents wave_components_spread(const hydro::HydroDB& db, double mean_heading_rad,
+                                                    const waves::Spreading& spreading, const waves::Spectrum& spectrum,
+                                                    double omega_min, double omega_max, std::size_t count, unsigned seed);
 
 struct CumminsOptions {
   double duration_s = 3.0 * 3600.0;

@@ -12,15 +12,17 @@ namespace workability::mooring {
 
 namespace {
 /// Both parts of Hasselmann's (1962) second-order interaction for the difference of two
-/// collinear components, written with the second frequency negative (w2 -> -w2, k2 -> -k2),
-/// his eq. (4.2) to (4.4) with the surface relations of his eq. (1.26): the elevation is the
-/// potential's part (-1/g dphi2/dt) plus the quadratic part of the free-surface condition.
-BoundWaveCoefficients interaction(double w1, double w2_positive, double h, double g) {
+/// components whose directions differ by `angle`, written with the second frequency negative
+/// (w2 -> -w2, k2 -> -k2), his eq. (4.2) to (4.4) with the surface relations of his eq. (1.26):
+/// the elevation is the potential's part (-1/g dphi2/dt) plus the quadratic part of the
+/// free-surface condition.
+BoundWaveCoefficients interaction(double w1, double w2_positive, double h, double g, double angle = 0.0) {
   const double k1 = waves::wave_number(w1, h, g), k2 = waves::wave_number(w2_positive, h, g);
   const double w2 = -w2_positive;
-  const double dot = -k1 * k2;  // k1 . (-k2), collinear
-  const double dw = w1 + w2;    // the difference frequency, > 0
-  const double dk = k1 - k2;    // its wave number
+  const double cos_angle = std::cos(angle);
+  const double dot = -k1 * k2 * cos_angle;  // k1 . (-k2)
+  const double dw = w1 + w2;                // the difference frequency, > 0
+  const double dk = std::sqrt(std::max(k1 * k1 + k2 * k2 - 2.0 * k1 * k2 * cos_angle, 0.0));  // |k1 - k2|
   const double sech2_1 = 1.0 / std::pow(std::cosh(std::min(k1 * h, 300.0)), 2);
   const double sech2_2 = 1.0 / std::pow(std::cosh(std::min(k2 * h, 300.0)), 2);
   const double dp = dw * ((w1 * w2) * (w1 * w2) / (g * g) - dot) - 0.5 * (w1 * k2 * k2 * sech2_2 + w2 * k1 * k1 * sech2_1);
@@ -37,10 +39,10 @@ double sinc(double z) { return std::abs(z) < 1e-6 ? 1.0 - z * z / 6.0 : std::sin
 double first_moment(double z) { return std::abs(z) < 1e-3 ? z / 3.0 - z * z * z / 30.0 : (std::sin(z) - z * std::cos(z)) / (z * z); }
 }  // namespace
 
-BoundWaveCoefficients bound_wave_coefficients(double w1, double w2, double h, double g) {
+BoundWaveCoefficients bound_wave_coefficients(double w1, double w2, double h, double g, double angle_rad) {
   if (!(w1 > w2) || !(w2 > 0.0) || !(h > 0.0))
     throw std::invalid_argument("bound_wave_coefficients: need w1 > w2 > 0 and depth > 0");
-  return interaction(w1, w2, h, g);
+  return interaction(w1, w2, h, g, angle_rad);
 }
 
 double narrow_band_set_down(double omega, double h, double g) {
@@ -100,9 +102,11 @@ hydro::ComplexVector6 long_wave_force(const LongWaveBody& b, double kx, double k
 
 std::vector<SlowComponent> bound_long_waves(const LongWaveBody& body, const std::vector<double>& omega,
                                             const std::vector<double>& amplitude, const std::vector<double>& phase,
-                                            double heading_rad, double depth_m, const BoundWaveOptions& o) {
-  if (omega.size() != amplitude.size() || omega.size() != phase.size())
-    throw std::invalid_argument("bound_long_waves: omega, amplitude and phase differ in size");
+                                            const std::vector<double>& heading_rad, double depth_m, const BoundWaveOptions& o) {
+  if (omega.size() != amplitude.size() || omega.size() != phase.size() ||
+      (heading_rad.size() != 1 && heading_rad.size() != omega.size()))
+    throw std::invalid_argument("bound_long_waves: omega, amplitude, phase and heading differ in size");
+  auto heading = [&](std::size_t c) { return heading_rad.size() == 1 ? heading_rad[0] : heading_rad[c]; };
   struct Pair {
     std::size_t hi, lo;
     double head;
@@ -113,18 +117,21 @@ std::vector<SlowComponent> bound_long_waves(const LongWaveBody& body, const std:
     for (std::size_t l = 0; l < omega.size(); ++l) {
       const double dw = omega[i] - omega[l];
       if (!(dw > 0.0) || dw > o.omega_max_rad_s || amplitude[i] == 0.0 || amplitude[l] == 0.0) continue;
-      const double head = interaction(omega[i], omega[l], depth_m, body.g).pressure_head * amplitude[i] * amplitude[l];
+      const double head =
+          interaction(omega[i], omega[l], depth_m, body.g, heading(i) - heading(l)).pressure_head * amplitude[i] * amplitude[l];
       largest = std::max(largest, std::abs(head));
       pairs.push_back({i, l, head});
     }
   std::vector<SlowComponent> out;
-  const double cx = std::cos(heading_rad), cy = std::sin(heading_rad);
   for (const Pair& p : pairs) {
     if (std::abs(p.head) < o.relative_cutoff * largest) continue;
-    const double dk = waves::wave_number(omega[p.hi], depth_m, body.g) - waves::wave_number(omega[p.lo], depth_m, body.g);
+    // The bound wave's wave vector: k1 - k2, each along its own component's direction.
+    const double k1 = waves::wave_number(omega[p.hi], depth_m, body.g), k2 = waves::wave_number(omega[p.lo], depth_m, body.g);
+    const double kx = k1 * std::cos(heading(p.hi)) - k2 * std::cos(heading(p.lo));
+    const double ky = k1 * std::sin(heading(p.hi)) - k2 * std::sin(heading(p.lo));
     SlowComponent c;
     c.omega_rad_s = omega[p.hi] - omega[p.lo];
-    c.force = long_wave_force(body, dk * cx, dk * cy) * std::polar(p.head, phase[p.hi] - phase[p.lo]);
+    c.force = long_wave_force(body, kx, ky) * std::polar(p.head, phase[p.hi] - phase[p.lo]);
     out.push_back(c);
   }
   return out;

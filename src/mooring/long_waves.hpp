@@ -12,9 +12,10 @@
 
 namespace workability::mooring {
 
-/// Coefficients of the difference-frequency wave of two collinear components of amplitudes a1,
-/// a2 and frequencies w1 > w2 in depth h: the bound wave's elevation is a1 a2 `elevation`
-/// cos((w1 - w2) t - (k1 - k2) x + e1 - e2), and its pressure at the still water level (the
+/// Coefficients of the difference-frequency wave of two components of amplitudes a1, a2 and
+/// frequencies w1 > w2 in depth h, their directions `angle_rad` apart (0: collinear): the bound
+/// wave's elevation is a1 a2 `elevation` cos((w1 - w2) t - (k1 - k2) . x + e1 - e2), with k1,
+/// k2 the wave vectors, and its pressure at the still water level (the
 /// second-order potential's part, -rho dphi2/dt) rho g a1 a2 `pressure_head` with the same
 /// phase. Both [1/m], negative (a set-down under the group).
 struct BoundWaveCoefficients {
@@ -22,7 +23,7 @@ struct BoundWaveCoefficients {
   double pressure_head = 0.0;
 };
 [[nodiscard]] BoundWaveCoefficients bound_wave_coefficients(double omega1_rad_s, double omega2_rad_s, double depth_m,
-                                                            double g = 9.81);
+                                                            double g = 9.81, double angle_rad = 0.0);
 
 /// The narrow-band limit (Longuet-Higgins and Stewart 1962): the set-down under a slowly varying
 /// group, elevation per a1 a2 [1/m], -g (2 c_g / c - 1/2) / (g h - c_g^2).
@@ -54,8 +55,9 @@ struct SlowComponent {
   hydro::ComplexVector6 force = hydro::ComplexVector6::Zero();  ///< at t = 0, amplitude and phase included [N, N m]
 };
 
-/// The bound long waves of a long-crested sea of components (omega, amplitude, phase at the
-/// origin) propagating towards `heading_rad` in depth h: one component per pair with a
+/// The bound long waves of a sea of components (omega, amplitude, phase at the origin,
+/// propagation direction: one for all, long-crested, or one per component) in depth h: one
+/// component per pair with a
 /// difference frequency at most `omega_max`, leaving out pairs whose head is below
 /// `relative_cutoff` of the largest pair's (small against it: the pairs far out in the tails).
 struct BoundWaveOptions {
@@ -64,8 +66,9 @@ struct BoundWaveOptions {
 };
 [[nodiscard]] std::vector<SlowComponent> bound_long_waves(const LongWaveBody& body, const std::vector<double>& omega,
                                                           const std::vector<double>& amplitude,
-                                                          const std::vector<double>& phase, double heading_rad,
-                                                          double depth_m, const BoundWaveOptions& options = {});
+                                                          const std::vector<double>& phase,
+                                                          const std::vector<double>& heading_rad, double depth_m,
+                                                          const BoundWaveOptions& options = {});
 
 /// The bound long wave's elevation at the origin, a1 a2 D per pair (the check against the
 /// narrow-band set-down and for reports) [m].

@@ -46,13 +46,17 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   p.hs_m = sea.hs_m;
   p.period_s = sea.tp_s;
   p.period_kind = waves::PeriodKind::tp;
-  WaveComponents comps = wave_components(db, ib, waves::make_spectrum(p), 0.25, 1.6, sea.components, sea.seed);
+  const bool short_crested = sea.spreading.kind != waves::SpreadingKind::long_crested;
+  WaveComponents comps = short_crested ? wave_components_spread(db, sea.heading_rad, sea.spreading, waves::make_spectrum(p),
+                                                                0.25, 1.6, sea.components, sea.seed)
+                                       : wave_components(db, ib, waves::make_spectrum(p), 0.25, 1.6, sea.components, sea.seed);
   // Long waves (docs/mooring.md, "Long waves"): the bound long waves belong to the second-order
   // force; free long waves at the berth are a sea of their own, with phases of their own.
   std::size_t bound_pairs = 0;
   if (sea.second_order && berth.bound_long_waves) {
     const auto bound = bound_long_waves(long_wave_body(db), comps.omega_rad_s, comps.amplitude_m, comps.phase_rad,
-                                        db.heading_rad[ib], berth.water_depth_m);
+                                        short_crested ? comps.heading_rad : std::vector<double>{db.heading_rad[ib]},
+                                        berth.water_depth_m);
     bound_pairs = bound.size();
     comps.long_waves.insert(comps.long_waves.end(), bound.begin(), bound.end());
   }
@@ -68,7 +72,7 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   const CumminsResult r = simulate_cummins(model, comps, o);
 
   MooredRun out;
-  out.heading_used_rad = db.heading_rad[ib];
+  out.heading_used_rad = short_crested ? sea.heading_rad : db.heading_rad[ib];
   out.columns.push_back("time_s");
   for (int d = 0; d < 6; ++d) out.columns.push_back(std::string(dof_names[d]) + (d < 3 ? "_m" : "_deg"));
   for (const auto& l : berth.lines) out.columns.push_back(l.name + "_tension_kn");
@@ -118,6 +122,11 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
       model.retardation.time_step_s,
       model.retardation.time_step_s * static_cast<double>(model.retardation.kernel.size() - 1),
       model.retardation.added_mass_infinite_source));
+  if (short_crested)
+    out.notes.push_back(fmt::format(
+        "short-crested: {} spreading (exponent {:g}) about {:g} deg, each component's direction drawn from it; the "
+        "database's excitation and drift between its headings, mirrored port to starboard where it stops at 180 deg",
+        waves::to_string(sea.spreading.kind), sea.spreading.exponent, sea.heading_rad * deg));
   if (sea.second_order && !comps.drift_per_amplitude_squared.empty())
     out.notes.push_back(
         "slow motions are damped only by the database's external damping and the radiation damping, which is small at "

@@ -9,6 +9,7 @@
 #include "hydro/hydro_db.hpp"
 #include "mooring/cummins.hpp"
 #include "mooring/io/berth_reader.hpp"
+#include "waves/sea_state.hpp"
 
 namespace workability::mooring {
 
@@ -20,6 +21,8 @@ struct MooredSeaState {
   unsigned seed = 1;
   std::size_t components = 300;
   bool second_order = true;
+  /// Short-crested about heading_rad (docs/mooring.md, "Short-crested seas"); default long-crested.
+  waves::Spreading spreading;
 };
 
 struct QuantityStatistics {

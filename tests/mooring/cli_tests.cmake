@@ -18,3 +18,8 @@ add_test(NAME cli.berth_limits_sea21_headings
          COMMAND sh -c "${WK} -q berth-limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --tz 4,5 --heading-deg 150,180 --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-container.toml --check-interpolation --duration-h 0.05 --first-order-only --out ${CLI_OUT}/berth_sea21 && grep -c ',all,' ${CLI_OUT}/berth_sea21/limiting_hs.csv && grep -c ',roll,' ${CLI_OUT}/berth_sea21/limiting_hs.csv && head -1 ${CLI_OUT}/berth_sea21/interpolation_check.csv && grep -c '4.50' ${CLI_OUT}/berth_sea21/interpolation_check.csv")
 set_tests_properties(cli.berth_limits_sea21_headings PROPERTIES PASS_REGULAR_EXPRESSION
   "^4\n4\nheading_deg,tz_s,direct_limiting_hs_m,interpolated_limiting_hs_m,difference_m\n2\n")
+
+# A short-crested sea at the berth: the notes say so, and an unknown spreading is refused.
+add_test(NAME cli.moored_short_crested
+         COMMAND sh -c "${WK} -q moored --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --hs 1 --tp 8 --heading-deg 150 --duration-h 0.05 --spreading cos-2s --spreading-exponent 4 --out ${CLI_OUT}/moored_sc && grep -c 'short-crested: cos-2s spreading (exponent 4) about 150 deg' ${CLI_OUT}/moored_sc/notes.txt")
+set_tests_properties(cli.moored_short_crested PROPERTIES PASS_REGULAR_EXPRESSION "^1\n")

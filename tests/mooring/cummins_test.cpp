@@ -11,6 +11,7 @@
 #include "hydro/io/wamit.hpp"
 #include "mooring/cummins.hpp"
 #include "mooring/retardation.hpp"
+#include "waves/sea_state.hpp"
 #include "mooring_test_support.hpp"
 #include "test_support.hpp"
 
@@ -153,5 +154,54 @@ TEST(Cummins, IrregularWavesReproduceTheFrequencyDomain) {
                   heading * 180 / pi, d + 1, 4 * std::sqrt(variance_td(d)), 4 * std::sqrt(variance_fd(d)), ratio);
       EXPECT_NEAR(ratio, 1.0, 0.02) << heading << " " << d;
     }
+  }
+}
+
+TEST(Cummins, ShortCrestedSeasReproduceTheFrequencyDomain) {
+  // cos-2s (s = 8) about 150 deg: each component its own direction, its force the database's
+  // excitation there (linear between headings, mirrored beyond 180 deg). The time domain against
+  // the frequency domain on the same components (tight), and against the directional spectral
+  // integral of the RAOs with the same spreading (looser: 2000 drawn directions, a handful of
+  // them near the lightly damped roll resonance).
+  WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
+  const hydro::HydroDB db = tanker();
+  const mooring::CumminsModel m = mooring::cummins_model(db);
+  waves::SpectrumParameters p;
+  p.shape = waves::SpectrumShape::pierson_moskowitz;
+  p.hs_m = 2.0;
+  p.period_s = 10.0;
+  p.period_kind = waves::PeriodKind::tp;
+  const waves::Spectrum s = waves::make_spectrum(p);
+  const waves::Spreading spreading{waves::SpreadingKind::cos_2s, 8.0};
+  const double mean = 150.0 * pi / 180.0;
+  const auto comps = mooring::wave_components_spread(db, mean, spreading, s, 0.25, 1.6, 2000, 7u);
+  ASSERT_EQ(comps.heading_rad.size(), 2000u);
+  double beyond = 0.0;
+  for (double b : comps.heading_rad) beyond += b > pi ? 1.0 : 0.0;
+  EXPECT_GT(beyond, 10.0);  // some directions lie beyond 180 deg: the mirror is used
+  mooring::CumminsOptions o;
+  o.duration_s = 3.0 * 3600.0 + 300.0;
+  o.ramp_s = 60.0;
+  o.second_order = false;
+  const auto res = mooring::simulate_cummins(m, comps, o);
+  const hydro::Vector6 variance_fd = first_order_variance(db, comps, hydro::Matrix6::Zero(), db.external_damping);
+  const hydro::Vector6 variance_td = record_variance(res, 300.0);
+  // The directional integral: sum over the database's headings of the folded spreading weights
+  // times the long-crested variance on a fine frequency grid.
+  const std::vector<double> weights = waves::folded_direction_weights(spreading, mean, db.heading_rad);
+  hydro::Vector6 variance_spectral = hydro::Vector6::Zero();
+  for (std::size_t ib = 0; ib < db.heading_count(); ++ib) {
+    if (weights[ib] < 1e-9) continue;
+    const auto fine = mooring::wave_components(db, ib, s, 0.25, 1.6, 2000, 3u);
+    variance_spectral += weights[ib] * first_order_variance(db, fine, hydro::Matrix6::Zero(), db.external_damping);
+  }
+  for (int d : {2, 3, 4}) {
+    const double same = std::sqrt(variance_td(d) / variance_fd(d)), spectral = std::sqrt(variance_td(d) / variance_spectral(d));
+    std::printf("tanker, cos-2s s=8 about 150 deg, DOF %d: significant %.4g (time) / %.4g (same components) = %.4f; / %.4g "
+                "(directional integral) = %.4f\n",
+                d + 1, 4 * std::sqrt(variance_td(d)), 4 * std::sqrt(variance_fd(d)), same, 4 * std::sqrt(variance_spectral(d)),
+                spectral);
+    EXPECT_NEAR(same, 1.0, 0.02) << d;
+    EXPECT_NEAR(spectral, 1.0, 0.10) << d;
   }
 }

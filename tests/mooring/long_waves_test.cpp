@@ -32,35 +32,38 @@ namespace {
 /// and eta2 = -(phi2_t + |grad phi1|^2 / 2 + eta1 phi1_tz) / g at z = 0, each first-order field
 /// written out term by term, and the forcing's difference-frequency part taken by projection
 /// over one common period (w1 = n1 dw, w2 = n2 dw). Returns {elevation, pressure head} per a1 a2.
-mooring::BoundWaveCoefficients second_order_by_projection(int n1, int n2, double dw, double h, double g) {
+mooring::BoundWaveCoefficients second_order_by_projection(int n1, int n2, double dw, double h, double g, double angle = 0.0) {
   const double w[2] = {n1 * dw, n2 * dw};
-  double k[2], kt[2], amp[2];
+  double k[2], kt[2], amp[2], cx[2] = {1.0, std::cos(angle)}, cy[2] = {0.0, std::sin(angle)};
   for (int j = 0; j < 2; ++j) {
     k[j] = waves::wave_number(w[j], h, g);
     kt[j] = k[j] * std::tanh(k[j] * h);  // dZ/dz at z = 0 of cosh k(z + h) / cosh kh
     amp[j] = g / w[j];                   // phi1 = (g a / w) Z sin(theta), a = 1
   }
-  const double big_w = w[0] - w[1], big_k = k[0] - k[1];
+  const double big_w = w[0] - w[1];
+  const double big_k = std::hypot(k[0] * cx[0] - k[1] * cx[1], k[0] * cy[0] - k[1] * cy[1]);  // |k1 - k2|
   const int samples = 20000;
   const double period = 2.0 * pi / dw;
   double forcing_sin = 0.0, quad_cos = 0.0;
   for (int s = 0; s < samples; ++s) {
     const double t = period * s / samples;
-    double px = 0, pz = 0, pxt = 0, pzt = 0, eta = 0, dz_fs = 0, ptz = 0;
+    double px = 0, py = 0, pz = 0, pxt = 0, pyt = 0, pzt = 0, eta = 0, dz_fs = 0, ptz = 0;
     for (int j = 0; j < 2; ++j) {
       const double th = -w[j] * t;  // x = 0
-      px += amp[j] * k[j] * std::cos(th);
+      px += amp[j] * k[j] * cx[j] * std::cos(th);
+      py += amp[j] * k[j] * cy[j] * std::cos(th);
       pz += amp[j] * kt[j] * std::sin(th);
-      pxt += amp[j] * k[j] * w[j] * std::sin(th);
+      pxt += amp[j] * k[j] * cx[j] * w[j] * std::sin(th);
+      pyt += amp[j] * k[j] * cy[j] * w[j] * std::sin(th);
       pzt += -amp[j] * kt[j] * w[j] * std::cos(th);
       eta += std::cos(th);
       dz_fs += amp[j] * std::sin(th) * (-w[j] * w[j] * kt[j] + g * k[j] * k[j]);
       ptz += -amp[j] * kt[j] * w[j] * std::cos(th);
     }
-    const double rhs = -2.0 * (px * pxt + pz * pzt) - eta * dz_fs;
+    const double rhs = -2.0 * (px * pxt + py * pyt + pz * pzt) - eta * dz_fs;
     const double psi = -big_w * t;  // theta1 - theta2 at x = 0
     forcing_sin += rhs * std::sin(psi);
-    quad_cos += -(0.5 * (px * px + pz * pz) + eta * ptz) / g * std::cos(psi);
+    quad_cos += -(0.5 * (px * px + py * py + pz * pz) + eta * ptz) / g * std::cos(psi);
   }
   forcing_sin *= 2.0 / samples;
   quad_cos *= 2.0 / samples;
@@ -89,6 +92,23 @@ TEST(LongWaves, HasselmannsCoefficientsSolveTheSecondOrderProblem) {
     EXPECT_NEAR(got.elevation / ref.elevation, 1.0, 1e-6);
     EXPECT_NEAR(got.pressure_head / ref.pressure_head, 1.0, 1e-6);
   }
+}
+
+TEST(LongWaves, HasselmannsCoefficientsBetweenDirections) {
+  // Two components 20, 60 and 120 deg apart in 15 m: the same independent projection with the
+  // horizontal velocity in both directions.
+  for (double deg : {20.0, 60.0, 120.0}) {
+    const double angle = deg * pi / 180.0;
+    const auto ref = second_order_by_projection(11, 10, 0.05, 15.0, 9.81, angle);
+    const auto got = mooring::bound_wave_coefficients(0.55, 0.50, 15.0, 9.81, angle);
+    std::printf("bound wave, 0.55 and 0.50 rad/s %.0f deg apart in 15 m: elevation %.6g / %.6g, pressure head %.6g / %.6g [1/m]\n",
+                deg, got.elevation, ref.elevation, got.pressure_head, ref.pressure_head);
+    EXPECT_NEAR(got.elevation, ref.elevation, 1e-6 * std::abs(ref.elevation) + 1e-9);
+    EXPECT_NEAR(got.pressure_head, ref.pressure_head, 1e-6 * std::abs(ref.pressure_head) + 1e-9);
+  }
+  // Spread directions weaken the set-down: 60 deg apart it is a fraction of the collinear one.
+  EXPECT_LT(std::abs(mooring::bound_wave_coefficients(0.55, 0.50, 15.0, 9.81, pi / 3).elevation),
+            0.5 * std::abs(mooring::bound_wave_coefficients(0.55, 0.50, 15.0, 9.81).elevation));
 }
 
 TEST(LongWaves, NarrowBandLimitIsLonguetHigginsAndStewartsSetDown) {
