@@ -1,12 +1,13 @@
 // workability moored (--wamit PREFIX | --vessel DIR) --berth FILE --hs H --tp T --heading-deg B
 //                    [--duration-h 3] [--seed S] [--first-order-only]
-//                    [--spreading cos-2s|cos-n --spreading-exponent E] --out OUT
+//                    [--spreading cos-2s|cos-n --spreading-exponent E] [--qtf FILE] --out OUT
 // One sea state at a berth in the time domain (docs/mooring.md, docs/formats/berth.md):
 //   OUT/moored_time_series.csv   motions [m, deg], line tensions and fender forces [kN] every 0.5 s
 //   OUT/moored_statistics.csv    per quantity: mean, std, significant, characteristic, min, max,
 //                                peak to peak; lines: breaking load and utilisation
 //   OUT/notes.txt                the model, the sea state, the berth
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -14,12 +15,13 @@
 #include "core/error.hpp"
 #include "core/output_folder.hpp"
 #include "mooring/io/moored_ship.hpp"
+#include "mooring/io/qtf_reader.hpp"
 #include "mooring/moored_run.hpp"
 
 namespace {
 
 struct MooredOptions {
-  std::string wamit, vessel, berth, out, spreading = "long-crested";
+  std::string wamit, vessel, berth, out, qtf, spreading = "long-crested";
   double spreading_exponent = 2.0;
   double hs_m = 0.0, tp_s = 0.0, heading_deg = 0.0, duration_h = 3.0;
   unsigned seed = 1;
@@ -51,7 +53,8 @@ void run_moored_command(const MooredOptions& o, const workability::Progress& pro
   sea.spreading = spreading;
   progress.say(fmt::format("moored: {} h at {} with {} lines and {} fenders ...", o.duration_h, berth.name,
                            berth.lines.size(), berth.fenders.size()));
-  const mooring::MooredRun run = mooring::run_moored(db, berth, sea);
+  const std::optional<mooring::Qtf> qtf = o.qtf.empty() ? std::nullopt : std::optional<mooring::Qtf>(mooring::read_qtf(o.qtf));
+  const mooring::MooredRun run = mooring::run_moored(db, berth, sea, 0.5, qtf ? &*qtf : nullptr);
 
   OutputFolder out(o.out);
   out.add("moored_time_series.csv", mooring::format_moored_time_series_csv(run));
@@ -91,6 +94,7 @@ const bool registered = workability::cli::register_command(
           ->check(CLI::Range(0.01, 24.0));
       sub.add_option("--seed", o->seed, "Random phases' seed (default 1)");
       sub.add_flag("--first-order-only", o->first_order_only, "Leave out the mean and slowly varying drift");
+      sub.add_option("--qtf", o->qtf, "Difference-frequency QTF file (docs/formats/qtf.md) in place of Newman's approximation");
       sub.add_option("--spreading", o->spreading, "long-crested (default), cos-2s or cos-n: a short-crested sea about --heading-deg");
       sub.add_option("--spreading-exponent", o->spreading_exponent, "s of cos-2s or n of cos-n (default 2)")
           ->check(CLI::Range(0.1, 100.0));

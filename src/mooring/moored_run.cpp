@@ -36,7 +36,8 @@ std::size_t nearest_heading(const hydro::HydroDB& db, double heading_rad) {
   return ib;
 }
 
-MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredSeaState& sea, double output_step_s) {
+MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredSeaState& sea, double output_step_s,
+                     const Qtf* qtf) {
   const std::size_t ib = nearest_heading(db, sea.heading_rad);
   CumminsModel model = cummins_model(db);
   model.lines = berth.lines;
@@ -50,6 +51,16 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   WaveComponents comps = short_crested ? wave_components_spread(db, sea.heading_rad, sea.spreading, waves::make_spectrum(p),
                                                                 0.25, 1.6, sea.components, sea.seed)
                                        : wave_components(db, ib, waves::make_spectrum(p), 0.25, 1.6, sea.components, sea.seed);
+  // A full QTF replaces Newman's approximation (docs/mooring.md, "A full QTF").
+  std::size_t qtf_pairs = 0;
+  if (qtf && sea.second_order) {
+    if (short_crested) throw InputError("--qtf", "", "a QTF is used for long-crested seas only (leave out --spreading)");
+    comps.drift_per_amplitude_squared.clear();
+    const auto slow = qtf_slow_components(*qtf, qtf_heading(*qtf, db.heading_rad[ib]), comps.omega_rad_s, comps.amplitude_m,
+                                          comps.phase_rad, BoundWaveOptions{}.omega_max_rad_s);
+    qtf_pairs = slow.size() - 1;
+    comps.long_waves.insert(comps.long_waves.end(), slow.begin(), slow.end());
+  }
   // Long waves (docs/mooring.md, "Long waves"): the bound long waves belong to the second-order
   // force; free long waves at the berth are a sea of their own, with phases of their own.
   std::size_t bound_pairs = 0;
@@ -150,10 +161,15 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
                                     4.0 * std::sqrt(m0), f.front(), f.back(), berth.long_waves->heading_rad * deg,
                                     berth.long_waves->components));
   }
-  out.notes.push_back(sea.second_order && !comps.drift_per_amplitude_squared.empty()
-                          ? "second order: mean and slowly varying drift by Newman's approximation from the database's mean drift"
-                          : (sea.second_order ? "second order: none, the database has no mean drift"
-                                              : "second order: left out (--first-order-only)"));
+  if (qtf_pairs > 0) {
+    out.notes.push_back(fmt::format("second order: the full QTF of {} ({} component pairs with periods from 20 s, and the mean)",
+                                    qtf->source, qtf_pairs));
+  } else {
+    out.notes.push_back(sea.second_order && !comps.drift_per_amplitude_squared.empty()
+                            ? "second order: mean and slowly varying drift by Newman's approximation from the database's mean drift"
+                            : (sea.second_order ? "second order: no drift, the database has no mean drift (the bound long waves, where included, say so above)"
+                                                : "second order: left out (--first-order-only)"));
+  }
   return out;
 }
 

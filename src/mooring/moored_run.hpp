@@ -9,6 +9,7 @@
 #include "hydro/hydro_db.hpp"
 #include "mooring/cummins.hpp"
 #include "mooring/io/berth_reader.hpp"
+#include "mooring/qtf.hpp"
 #include "waves/sea_state.hpp"
 
 namespace workability::mooring {
@@ -48,8 +49,11 @@ struct MooredRun {
 /// duration; reports from the end of the start-up. The database must reach 0.25 to 1.6 rad/s
 /// around the spectrum, the components' band. InputError (file "--heading-deg") when the
 /// database has no heading within 5 deg of the one asked.
+/// With `qtf`, the slowly varying force comes from the full QTF (pairs with difference
+/// frequencies to 2 pi / 20 s) instead of Newman's approximation; long-crested seas only
+/// (InputError "--qtf" otherwise).
 [[nodiscard]] MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredSeaState& sea,
-                                   double output_step_s = 0.5);
+                                   double output_step_s = 0.5, const Qtf* qtf = nullptr);
 
 /// moored_time_series.csv and moored_statistics.csv (docs/formats/berth.md, "Outputs").
 [[nodiscard]] std::string format_moored_time_series_csv(const MooredRun& run);
