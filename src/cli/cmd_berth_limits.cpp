@@ -1,6 +1,7 @@
 // workability berth-limits (--wamit PREFIX | --vessel DIR) --berth FILE --tz LIST --heading-deg LIST
 //                          [--max-surge-p2p-m M] [--max-sway-p2p-m M] [--max-line-utilisation U]
 //                          [--max-fender-force-kn F] [--criteria FILE] [--check-interpolation]
+//                          [--spreading cos-2s|cos-n --spreading-exponent E]
 //                          [--duration-h 1] [--seed S] [--first-order-only] [--threads N] --out OUT
 // Limiting Hs of a ship at its berth per heading and zero-crossing period (docs/mooring.md,
 // "Limits at a berth"; docs/formats/berth.md):
@@ -26,7 +27,8 @@
 namespace {
 
 struct BerthLimitsOptions {
-  std::string wamit, vessel, berth, tz, headings, criteria_file, out;
+  std::string wamit, vessel, berth, tz, headings, criteria_file, out, spreading = "long-crested";
+  double spreading_exponent = 2.0;
   double duration_h = 1.0;
   bool check_interpolation = false;
   workability::mooring::BerthCriteria criteria;
@@ -54,11 +56,19 @@ void run_berth_limits(const BerthLimitsOptions& o, const workability::Progress& 
   for (double h : csv::parse_number_grid(o.headings, "--heading-deg", mooring::max_berth_headings, "directions in deg"))
     r.headings_rad.push_back(h * deg);
   r.check_interpolation = o.check_interpolation;
+  r.spreading = {waves::parse_spreading_kind(o.spreading, "--spreading", ""), o.spreading_exponent};
+  throw_if_invalid(waves::validate(r.spreading), "--spreading-exponent", "");
+  // A short-crested sea needs the database on every heading, 0 to 180 deg (mirrored beyond).
+  std::vector<double> ship_headings = r.headings_rad;
+  if (r.spreading.kind != waves::SpreadingKind::long_crested) {
+    ship_headings.clear();
+    for (int d = 0; d <= 180; d += 10) ship_headings.push_back(d * deg);
+  }
   r.duration_s = o.duration_h * 3600.0;
   r.seed = o.seed;
   r.second_order = !o.first_order_only;
   r.threads = o.threads;
-  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, r.headings_rad, berth, o.berth, progress);
+  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, ship_headings, berth, o.berth, progress);
   progress.say(fmt::format("berth-limits: {} periods x {} headings at {} by bisection on Hs ...", r.tz_s.size(),
                            r.headings_rad.size(), berth.name));
   const mooring::BerthLimits limits = mooring::berth_limiting_hs(ship.db, berth, criteria, r);
@@ -80,7 +90,11 @@ void run_berth_limits(const BerthLimitsOptions& o, const workability::Progress& 
                        "headings {} deg (the database's), seed {}; bisection on Hs to {:g} m with the same phases; 'capped' = "
                        "still held at {:g} m; the resume limit is the stop limit (a berth has no separate one)",
                        o.duration_h, fmt::join(limits.headings_deg, ", "), o.seed, r.tolerance_m, r.hs_max_m));
-  out.note(r.second_order ? "second order: as the ship's database allows (see ship)" : "second order: left out (--first-order-only)");
+  out.note(r.second_order ? "second order: as the ship's database allows (see ship), and the bound long waves unless the berth file leaves them out"
+                          : "second order: left out (--first-order-only)");
+  if (r.spreading.kind != waves::SpreadingKind::long_crested)
+    out.note(fmt::format("short-crested: {} with exponent {:g} about each heading (docs/mooring.md, \"Short-crested seas\")",
+                         waves::to_string(r.spreading.kind), r.spreading.exponent));
   out.commit();
   std::string summary;
   for (const auto& c : limits.cells)
@@ -109,6 +123,9 @@ const bool registered = workability::cli::register_command(
           ->check(CLI::Range(0.0, 1e6));
       sub.add_option("--criteria", o->criteria_file,
                      "Motion criteria of a berthed ship (docs/formats/criteria.md; e.g. criteria/sea21-container.toml)");
+      sub.add_option("--spreading", o->spreading, "long-crested (default), cos-2s or cos-n: short-crested seas about each heading");
+      sub.add_option("--spreading-exponent", o->spreading_exponent, "s of cos-2s or n of cos-n (default 2)")
+          ->check(CLI::Range(0.1, 100.0));
       sub.add_flag("--check-interpolation", o->check_interpolation,
                    "Also find the limit midway between periods against the linear interpolation (interpolation_check.csv)");
       sub.add_option("--duration-h", o->duration_h, "Record judged per run in h (default 1, at most 6)")->check(CLI::Range(0.05, 6.0));

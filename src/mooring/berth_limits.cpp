@@ -77,7 +77,9 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
   if (r.headings_rad.empty() || r.headings_rad.size() > max_berth_headings)
     throw InputError("--heading-deg", "", fmt::format("{} headings; give 1 to {}", r.headings_rad.size(), max_berth_headings));
   // The database's headings every run uses (refused before any run when one is not near).
-  for (double h : r.headings_rad) out.headings_deg.push_back(db.heading_rad[nearest_heading(db, h)] * 180.0 / std::numbers::pi);
+  const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
+  for (double h : r.headings_rad)
+    out.headings_deg.push_back((short_crested ? h : db.heading_rad[nearest_heading(db, h)]) * 180.0 / std::numbers::pi);
 
   // One search per (heading, period), the grid's periods first, then the midpoints to check.
   struct Job {
@@ -102,6 +104,7 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
       sea.duration_s = r.duration_s;
       sea.seed = r.seed;
       sea.second_order = r.second_order;
+      sea.spreading = r.spreading;
       return measures(run_moored(db, berth, sea, 0.5), berth, berth_names, c.motions);
     };
     BerthLimitCell cell;

@@ -10,6 +10,7 @@
 
 #include "hydro/hydro_db.hpp"
 #include "mooring/io/berth_reader.hpp"
+#include "waves/sea_state.hpp"
 #include "waves/statistics.hpp"
 
 namespace workability::mooring {
@@ -47,6 +48,7 @@ struct BerthLimitRequest {
   /// Also find the limit midway between neighbouring periods and compare it with the linear
   /// interpolation the job engine makes there: the grid's interpolation error.
   bool check_interpolation = false;
+  waves::Spreading spreading;    ///< short-crested about each heading (docs/mooring.md, "Short-crested seas")
   int threads = 0;               ///< over headings and periods
 };
 

@@ -83,7 +83,10 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
   require_ascending(r.hs_m, "hs_m", "wave heights");
   if (r.headings_rad.empty()) throw InputError("headings_deg", "", "no heading given");
   MooredResponseGrid g;
-  for (double h : r.headings_rad) g.headings_rad.push_back(db.heading_rad[nearest_heading(db, h)]);
+  const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
+  // A short-crested sea keeps its mean direction as asked; a long-crested one takes the
+  // database's nearest heading.
+  for (double h : r.headings_rad) g.headings_rad.push_back(short_crested ? h : db.heading_rad[nearest_heading(db, h)]);
   g.tz_s = r.tz_s;
   g.hs_m = r.hs_m;
   const std::size_t nb = g.headings_rad.size(), nt = g.tz_s.size(), nh = g.hs_m.size();
@@ -122,6 +125,7 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
     sea.duration_s = r.duration_s;
     sea.seed = r.seed;
     sea.second_order = r.second_order;
+    sea.spreading = r.spreading;
     out[i] = values_of(run_moored(db, berth, sea, 0.5), berth);
     const std::size_t n = ++done;
     if (n % 50 == 0) progress.say(fmt::format("moored grid: {} of {} runs", n, points.size()));
@@ -145,13 +149,15 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
   }
   g.notes.push_back(fmt::format(
       "moored grid at {}: {} runs (headings {} deg, Tz {} s, Hs {} m; Pierson-Moskowitz, Tp = 1.4049 Tz; {:g} h records "
-      "after a 300 s start-up, seed {}); statistics interpolated linearly in Tz and, per metre of Hs, in Hs "
+      "after a 300 s start-up, seed {}{}); statistics interpolated linearly in Tz and, per metre of Hs, in Hs "
       "(docs/mooring.md, \"A moored vessel in a study\")",
       berth.name, grid_runs, fmt::join([&] {
         std::vector<double> d;
         for (double h : g.headings_rad) d.push_back(h * deg);
         return d;
-      }(), ", "), fmt::join(g.tz_s, ", "), fmt::join(g.hs_m, ", "), r.duration_s / 3600.0, r.seed));
+      }(), ", "), fmt::join(g.tz_s, ", "), fmt::join(g.hs_m, ", "), r.duration_s / 3600.0, r.seed,
+      short_crested ? fmt::format("; short-crested, {} with exponent {:g}", waves::to_string(r.spreading.kind), r.spreading.exponent)
+                    : std::string()));
   if (!g.checks.empty()) {
     // The worst error of each check as a share of the quantity's largest value on the grid
     // (per metre of Hs, times the check's Hs): a tiny response far off its resonance does not

@@ -14,6 +14,7 @@
 #include "core/progress.hpp"
 #include "hydro/hydro_db.hpp"
 #include "mooring/io/berth_reader.hpp"
+#include "waves/sea_state.hpp"
 #include "workability/limiting_hs.hpp"
 
 namespace workability::mooring {
@@ -29,6 +30,9 @@ struct MooredGridRequest {
   unsigned seed = 1;
   bool second_order = true;
   std::size_t check_points = 4;      ///< extra runs midway between grid points, per heading
+  /// Short-crested about each heading (docs/mooring.md, "Short-crested seas"); the database then
+  /// needs the headings the spreading reaches.
+  waves::Spreading spreading;
   int threads = 0;
 };
 

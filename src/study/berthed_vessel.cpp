@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -27,8 +28,14 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
   mooring::require_moored_criteria(set);
   const mooring::Berth berth = mooring::read_berth(vs.berth);
   const bool wamit = vs.source == VesselSource::wamit;
+  // A short-crested sea needs the database on every heading it reaches: 0 to 180 deg, mirrored beyond.
+  std::vector<double> headings = spec.heading_rad;
+  if (spec.limits.spreading.kind != waves::SpreadingKind::long_crested) {
+    headings.clear();
+    for (int d = 0; d <= 180; d += 10) headings.push_back(d * std::numbers::pi / 180.0);
+  }
   const mooring::MooredShip ship =
-      mooring::moored_ship(wamit ? vs.path : std::string(), wamit ? std::string() : vs.path, spec.heading_rad, berth, vs.berth, progress);
+      mooring::moored_ship(wamit ? vs.path : std::string(), wamit ? std::string() : vs.path, headings, berth, vs.berth, progress);
   mooring::MooredGridRequest r;
   r.headings_rad = spec.heading_rad;
   r.tz_s = spec.moored.tz_s.empty() ? default_moored_periods(need) : spec.moored.tz_s;
@@ -37,6 +44,7 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
   r.seed = spec.moored.seed;
   r.second_order = spec.moored.second_order;
   r.check_points = spec.moored.check_points;
+  r.spreading = spec.limits.spreading;
   auto grid = std::make_shared<const mooring::MooredResponseGrid>(mooring::moored_response_grid(ship.db, berth, r, progress));
   responses.notes.push_back(fmt::format("{}: at berth {} ({}), {:g} m of water, {} lines, {} fenders; ship: {}", vs.name,
                                         berth.name, vs.berth, berth.water_depth_m, berth.lines.size(), berth.fenders.size(),

@@ -171,11 +171,10 @@ StudySpec read_study(const std::string& path) {
         throw InputError(path, "field " + v.field("berth"), "a berthed vessel needs a vessel folder or a WAMIT case");
       if (vs.heading_policy == operability::HeadingPolicy::geographic)
         throw InputError(path, "field " + v.field("berth"), "a berthed ship lies at its quay: heading_policy cannot be geographic");
-      if (s.limits.shape != waves::SpectrumShape::pierson_moskowitz ||
-          s.limits.spreading.kind != waves::SpreadingKind::long_crested)
+      if (s.limits.shape != waves::SpectrumShape::pierson_moskowitz)
         throw InputError(path, "field " + v.field("berth"),
-                         "the berth's time-domain grid is of long-crested Pierson-Moskowitz seas: [spectrum] must be shape = "
-                         "\"pierson-moskowitz\" without spreading");
+                         "the berth's time-domain grid is of Pierson-Moskowitz seas: [spectrum] must be shape = "
+                         "\"pierson-moskowitz\"");
       vs.berth = v.resolve(*b);
     }
     s.vessels.push_back(vs);

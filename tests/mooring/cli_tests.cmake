@@ -23,3 +23,8 @@ set_tests_properties(cli.berth_limits_sea21_headings PROPERTIES PASS_REGULAR_EXP
 add_test(NAME cli.moored_short_crested
          COMMAND sh -c "${WK} -q moored --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --hs 1 --tp 8 --heading-deg 150 --duration-h 0.05 --spreading cos-2s --spreading-exponent 4 --out ${CLI_OUT}/moored_sc && grep -c 'short-crested: cos-2s spreading (exponent 4) about 150 deg' ${CLI_OUT}/moored_sc/notes.txt")
 set_tests_properties(cli.moored_short_crested PROPERTIES PASS_REGULAR_EXPRESSION "^1\n")
+
+# berth-limits in a short-crested sea: the notes say so.
+add_test(NAME cli.berth_limits_short_crested
+         COMMAND sh -c "${WK} -q berth-limits --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --tz 5 --heading-deg 150 --max-surge-p2p-m 1.0 --duration-h 0.05 --first-order-only --spreading cos-2s --out ${CLI_OUT}/berth_limits_sc && grep -c 'short-crested: cos-2s with exponent 2 about each heading' ${CLI_OUT}/berth_limits_sc/notes.txt && grep -c ',all,' ${CLI_OUT}/berth_limits_sc/limiting_hs.csv")
+set_tests_properties(cli.berth_limits_short_crested PROPERTIES PASS_REGULAR_EXPRESSION "^1\n1\n")

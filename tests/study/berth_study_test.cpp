@@ -63,3 +63,17 @@ TEST(BerthStudy, WhatTheGridCannotAnswerIsRefused) {
   // The default grid spans the study's periods in steps of at most 1 s.
   EXPECT_EQ(study::default_moored_periods({3.0, 7.5, 5.0}), (std::vector<double>{3.0, 3.9, 4.8, 5.7, 6.6, 7.5}));
 }
+
+TEST(BerthStudy, AShortCrestedGridRunsAndSaysSo) {
+  // cos-2s about 150 deg: the grid's runs are short-crested (the ship's database on 0..180 deg),
+  // and the notes say so.
+  const auto dir = test::temporary_folder("berth_study_spread");
+  const auto spread = test::write_file(
+      dir / "s.toml", berth_study("[spectrum]\nshape = 'pierson-moskowitz'\nspreading = 'cos-2s'\nspreading_exponent = 2\n", ""));
+  const auto r = study::run_study(study::read_study(spread.string()), Progress{true});
+  bool said = false;
+  for (const auto& n : r.vessels[0].notes) said = said || n.find("short-crested, cos-2s with exponent 2") != std::string::npos;
+  EXPECT_TRUE(said);
+  ASSERT_TRUE(r.vessels[0].job_limits.has_value());
+  EXPECT_FALSE(r.vessels[0].jobs.empty());
+}
