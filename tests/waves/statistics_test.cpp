@@ -239,7 +239,7 @@ TEST(OrderStatistic, ConfidenceBandBracketsTheMode) {
 
 TEST(Statistic, NamesRoundTripAndSpecsAreValidated) {
   for (auto st : {Statistic::mpm_n, Statistic::mpm_duration, Statistic::significant, Statistic::characteristic,
-                  Statistic::rms, Statistic::quasi_static})
+                  Statistic::rms, Statistic::quasi_static, Statistic::record_max})
     EXPECT_EQ(parse_statistic(to_string(st), "f", "w"), st);
   try {
     (void)parse_statistic("mpm", "criteria/dsv.toml", "field criterion.heave.statistic");
@@ -247,7 +247,7 @@ TEST(Statistic, NamesRoundTripAndSpecsAreValidated) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "criteria/dsv.toml: field criterion.heave.statistic: unknown statistic 'mpm': expected one of "
-                 "mpm-n, mpm-duration, significant, characteristic, rms, quasi-static");
+                 "mpm-n, mpm-duration, significant, characteristic, rms, quasi-static, record-max");
   }
   EXPECT_TRUE(validate(StatisticSpec{}).empty());
   EXPECT_EQ(validate(StatisticSpec{Statistic::mpm_n, 0.5, 1.0}).at(0),
@@ -260,4 +260,6 @@ TEST(Statistic, NamesRoundTripAndSpecsAreValidated) {
   EXPECT_DOUBLE_EQ(statistic_value({Statistic::significant}, m), 6.0);
   EXPECT_DOUBLE_EQ(statistic_value({Statistic::characteristic}, m), 6.0 * std::numbers::sqrt2);
   EXPECT_DOUBLE_EQ(statistic_value({Statistic::mpm_n, 1000.0}, m), 3.0 * std::sqrt(2.0 * std::log(1000.0)));
+  // The largest over a simulated record is no statistic of a spectrum.
+  EXPECT_THROW((void)statistic_value({Statistic::record_max}, m), std::invalid_argument);
 }
