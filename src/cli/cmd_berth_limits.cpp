@@ -53,8 +53,7 @@ void run_berth_limits(const BerthLimitsOptions& o, const workability::Progress& 
   }
   mooring::BerthLimitRequest r;
   r.tz_s = csv::parse_number_grid(o.tz, "--tz", 50, "periods in s");
-  for (double h : csv::parse_number_grid(o.headings, "--heading-deg", mooring::max_berth_headings, "directions in deg"))
-    r.headings_rad.push_back(h * deg);
+  for (double h : csv::parse_heading_grid(o.headings, "--heading-deg")) r.headings_rad.push_back(h * deg);
   r.check_interpolation = o.check_interpolation;
   r.spreading = {waves::parse_spreading_kind(o.spreading, "--spreading", ""), o.spreading_exponent};
   throw_if_invalid(waves::validate(r.spreading), "--spreading-exponent", "");
@@ -111,7 +110,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--berth", o->berth, "Berth file (docs/formats/berth.md)")->required();
       sub.add_option("--tz", o->tz, "Zero-crossing periods in s: T,T,... or FROM:STEP:TO (at most 50)")->required();
       sub.add_option("--heading-deg", o->headings,
-                     "Wave propagation directions in deg (180 = head seas): B,B,... or FROM:STEP:TO (at most 36)")
+                     "Wave propagation directions in deg, 0 to 360 (180 = head seas): B,B,... or FROM:STEP:TO (at most 36)")
           ->required();
       sub.add_option("--max-surge-p2p-m", o->criteria.max_surge_peak_to_peak_m, "Peak-to-peak surge limit in m")
           ->check(CLI::Range(0.0, 100.0));

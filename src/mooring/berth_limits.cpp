@@ -62,6 +62,8 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
   for (const MotionCriterion& m : c.motions) {
     if (!(m.limit > 0.0) || m.dof < 0 || m.dof > 5)
       throw InputError("criteria", m.name, "a motion criterion needs a DOF 0..5 and a limit > 0");
+    if (m.name == "all" || std::find(out.criterion_names.begin(), out.criterion_names.end(), m.name) != out.criterion_names.end())
+      throw InputError("criteria", m.name, "a criterion's name must differ from the others' and from 'all' (it names rows of limiting_hs.csv)");
     out.criterion_names.push_back(m.name);
     limit.push_back(m.limit);
   }
@@ -78,8 +80,18 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
     throw InputError("--heading-deg", "", fmt::format("{} headings; give 1 to {}", r.headings_rad.size(), max_berth_headings));
   // The database's headings every run uses (refused before any run when one is not near).
   const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
-  for (double h : r.headings_rad)
+  for (double h : r.headings_rad) {
+    if (short_crested) {
+      // Every direction the runs will draw (the same seed), checked before any run.
+      waves::SpectrumParameters p;
+      p.shape = waves::SpectrumShape::pierson_moskowitz;
+      p.hs_m = 1.0;
+      p.period_s = tp_over_tz * (r.tz_s.empty() ? 8.0 : r.tz_s.front());
+      p.period_kind = waves::PeriodKind::tp;
+      (void)wave_components_spread(db, h, r.spreading, waves::make_spectrum(p), 0.25, 1.6, MooredSeaState{}.components, r.seed);
+    }
     out.headings_deg.push_back((short_crested ? h : db.heading_rad[nearest_heading(db, h)]) * 180.0 / std::numbers::pi);
+  }
 
   // One search per (heading, period), the grid's periods first, then the midpoints to check.
   struct Job {

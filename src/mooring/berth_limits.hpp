@@ -71,7 +71,7 @@ struct InterpolationCheck {
 struct BerthLimits {
   std::vector<std::string> criterion_names;  ///< surge_peak_to_peak, sway_peak_to_peak, line_utilisation, fender_force, then the motions' names (those checked)
   std::vector<BerthLimitCell> cells;         ///< heading by heading, periods ascending within each
-  std::vector<double> headings_deg;          ///< the database's headings used, in the request's order
+  std::vector<double> headings_deg;          ///< in the request's order: the database's nearest (long-crested) or as asked (short-crested)
   std::vector<InterpolationCheck> checks;    ///< with check_interpolation
 };
 

@@ -198,29 +198,61 @@ ComponentForce force_at_direction(const hydro::HydroDB& db, double omega, double
   std::size_t k = 1;
   while (k + 1 < om.size() && om[k] < omega) ++k;
   const double t = (omega - om[k - 1]) / (om[k] - om[k - 1]);
-  // The heading in [0, 2 pi); mirrored into [0, pi] when the database has no heading beyond pi.
-  double b = std::fmod(heading, 2.0 * std::numbers::pi);
-  if (b < 0.0) b += 2.0 * std::numbers::pi;
+  // The direction as the database holds it: the same direction shifted by whole turns into its
+  // range; beyond a database that stops at pi, the mirror through y = 0; across the seam of a
+  // database around the whole circle (0 .. 345 deg, say), between its last and first heading.
   const auto& hb = db.heading_rad;
-  bool mirror = false;
-  if (b > hb.back() + 1e-9 && hb.back() <= std::numbers::pi + 1e-9 && hb.front() >= -1e-9) {
-    b = 2.0 * std::numbers::pi - b;
-    mirror = true;
+  const double turn = 2.0 * std::numbers::pi, tol = 5.0 * std::numbers::pi / 180.0;
+  double b = heading;
+  bool mirror = false, seam = false;
+  auto inside = [&](double x) { return x >= hb.front() - 1e-9 && x <= hb.back() + 1e-9; };
+  for (double shift : {0.0, -turn, turn, -2.0 * turn, 2.0 * turn})
+    if (inside(heading + shift)) {
+      b = heading + shift;
+      break;
+    }
+  const double gap_seam = hb.front() + turn - hb.back();  // the span across the seam
+  double max_gap = 0.0;
+  for (std::size_t q = 1; q < hb.size(); ++q) max_gap = std::max(max_gap, hb[q] - hb[q - 1]);
+  if (!inside(b)) {
+    const double m = std::remainder(-heading, turn);  // the mirror image -beta, in (-pi, pi]
+    if (hb.front() >= -1e-9 && hb.back() <= std::numbers::pi + 1e-9 && inside(m)) {
+      b = m;
+      mirror = true;
+    } else if (hb.size() > 1 && gap_seam <= max_gap + 1e-9) {
+      seam = true;  // around the whole circle: between the last heading and the first plus a turn
+      b = std::fmod(heading - hb.back(), turn);
+      if (b < 0.0) b += turn;
+      b += hb.back();
+    } else {
+      // Within 5 deg of an end of the database's range: that end's values; beyond: refused.
+      double nearest = 1e9;
+      for (double shift : {0.0, -turn, turn})
+        for (double end : {hb.front(), hb.back()})
+          if (std::abs(heading + shift - end) < nearest) {
+            nearest = std::abs(heading + shift - end);
+            b = end;
+          }
+      if (nearest > tol)
+        throw InputError("--heading-deg", "",
+                         fmt::format("a short-crested sea reaches {:.0f} deg, beyond the database's headings ({:.0f} to {:.0f} deg)",
+                                     heading * 180.0 / std::numbers::pi, hb.front() * 180.0 / std::numbers::pi,
+                                     hb.back() * 180.0 / std::numbers::pi));
+    }
   }
-  if (b < hb.front() - 5.0 * std::numbers::pi / 180.0 || b > hb.back() + 5.0 * std::numbers::pi / 180.0)
-    throw InputError("--heading-deg", "",
-                     fmt::format("a short-crested sea reaches {:.0f} deg, beyond the database's headings ({:.0f} to {:.0f} deg)",
-                                 b * 180.0 / std::numbers::pi, hb.front() * 180.0 / std::numbers::pi,
-                                 hb.back() * 180.0 / std::numbers::pi));
-  std::size_t j = 1;
+  std::size_t j0 = 0, j1 = 0;
   double u = 0.0;
-  if (hb.size() == 1) {
-    j = 0;
-  } else {
+  if (seam) {
+    j0 = hb.size() - 1;
+    j1 = 0;
+    u = (b - hb.back()) / gap_seam;
+  } else if (hb.size() > 1) {
+    std::size_t j = 1;
     while (j + 1 < hb.size() && hb[j] < b) ++j;
+    j0 = j - 1;
+    j1 = j;
     u = std::clamp((b - hb[j - 1]) / (hb[j] - hb[j - 1]), 0.0, 1.0);
   }
-  const std::size_t j0 = hb.size() == 1 ? 0 : j - 1, j1 = hb.size() == 1 ? 0 : j;
   auto exc = [&](std::size_t iw, std::size_t ib) { return db.excitation_at(iw, ib); };
   out.excitation = (1.0 - t) * ((1.0 - u) * exc(k - 1, j0) + u * exc(k - 1, j1)) + t * ((1.0 - u) * exc(k, j0) + u * exc(k, j1));
   if (!db.mean_drift.empty()) {
@@ -240,6 +272,10 @@ ComponentForce force_at_direction(const hydro::HydroDB& db, double omega, double
   return out;
 }
 }  // namespace
+
+hydro::ComplexVector6 excitation_at_direction(const hydro::HydroDB& db, double omega_rad_s, double heading_rad) {
+  return force_at_direction(db, omega_rad_s, heading_rad).excitation;
+}
 
 WaveComponents wave_components_spread(const hydro::HydroDB& db, double mean_heading, const waves::Spreading& spreading,
                                       const waves::Spectrum& spectrum, double omega_min, double omega_max, std::size_t count,

@@ -56,6 +56,15 @@ struct WaveComponents {
                                              const waves::Spectrum& spectrum, double omega_min, double omega_max,
                                              std::size_t count, unsigned seed);
 
+/// The database's excitation [N/m, N m/m] at any frequency and direction, as a short-crested
+/// sea's components take it: linear between the database's frequencies (0 outside them) and
+/// headings; the direction shifted by whole turns into the database's range, mirrored through
+/// y = 0 beyond a database that stops at 180 deg (sway, roll and yaw change sign), or taken
+/// across the seam of a database around the whole circle. InputError (file "--heading-deg")
+/// for a direction more than 5 deg beyond the database's headings.
+[[nodiscard]] hydro::ComplexVector6 excitation_at_direction(const hydro::HydroDB& db, double omega_rad_s,
+                                                            double heading_rad);
+
 /// The same for a short-crested sea (docs/mooring.md, "Short-crested seas"): each component
 /// also draws its direction from the spreading about `mean_heading_rad`, and its force is the
 /// database's excitation at that direction, linear between the database's headings. A database

@@ -71,6 +71,8 @@ LongWaveBody long_wave_body(const hydro::HydroDB& db) {
   b.head_stiffness(1, 1) += weight_moment;
   b.head_stiffness(2, 2) += weight_moment;
   b.length_m = std::sqrt(12.0 * std::max(b.head_stiffness(2, 2), 0.0) / c33);
+  // M35 = -m x_G (the heave-pitch coupling; WAMIT's .frc leaves M26 empty); afloat, x_B = x_G.
+  b.centre_x_m = db.mass(0, 0) > 0.0 ? -db.mass(2, 4) / db.mass(0, 0) : 0.0;
   return b;
 }
 
@@ -84,8 +86,11 @@ hydro::ComplexVector6 long_wave_force(const LongWaveBody& b, double kx, double k
   const double z = 0.5 * kx * b.length_m;
   const double s = sinc(z);
   hydro::ComplexVector6 f;
-  f(0) = (b.displaced_mass_kg + b.added_mass_surge_kg) * i * b.g * kx * s;
-  f(1) = (b.displaced_mass_kg + b.added_mass_sway_kg) * i * b.g * ky * s;
+  // The displaced volume is a prism about the centre of buoyancy x_c: its forces carry the phase
+  // there, and the sway force an arm x_c in yaw.
+  const C at_centre = std::polar(1.0, -kx * b.centre_x_m);
+  f(0) = (b.displaced_mass_kg + b.added_mass_surge_kg) * i * b.g * kx * s * at_centre;
+  f(1) = (b.displaced_mass_kg + b.added_mass_sway_kg) * i * b.g * ky * s * at_centre;
   // Heave, roll and pitch: the surface under the ship displaced as a body would be, heave P,
   // roll dP/dy, pitch -dP/dx, with the lengthwise phase on the heave and roll columns
   // (sinc) and on the pitch column (the first moment over the length: 3 first_moment(z) / z,
@@ -96,7 +101,8 @@ hydro::ComplexVector6 long_wave_force(const LongWaveBody& b, double kx, double k
     f(2 + r) = 0.0;
     for (int c = 0; c < 3; ++c) f(2 + r) += b.head_stiffness(r, c) * surface[c];
   }
-  f(5) = (b.displaced_mass_kg + b.added_mass_sway_kg) * b.g * ky * 0.5 * b.length_m * first_moment(z);
+  f(5) = (b.displaced_mass_kg + b.added_mass_sway_kg) * b.g * ky * (0.5 * b.length_m * first_moment(z) + i * b.centre_x_m * s) *
+         at_centre;
   return f;
 }
 

@@ -39,6 +39,7 @@ struct LongWaveBody {
   /// weight's terms (m g z_G in roll and pitch) taken out [N/m, N, N m/rad].
   Eigen::Matrix3d head_stiffness = Eigen::Matrix3d::Zero();
   double length_m = 0.0;            ///< the equivalent prismatic length sqrt(12 C55' / C33)
+  double centre_x_m = 0.0;          ///< the centre of buoyancy's x (= x_G at rest, from the mass matrix)
   double rho = 1025.0, g = 9.81;
 };
 /// InputError-free: std::invalid_argument when the database has no heave stiffness or displaced volume.

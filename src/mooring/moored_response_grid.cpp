@@ -41,11 +41,6 @@ GridValues blend(const GridValues& a, const GridValues& b, double t) {
   return g;
 }
 
-GridValues scaled(GridValues g, double f) {
-  for (double& s : g.std) s *= f;
-  g.line_utilisation *= f;
-  return g;
-}
 
 /// The bracketing index k (v[k - 1] <= x <= v[k]) and weight, held at the ends.
 std::pair<std::size_t, double> bracket(const std::vector<double>& v, double x) {
@@ -63,13 +58,28 @@ std::optional<GridValues> MooredResponseGrid::at(double heading, double tz, doub
     if (std::abs(std::remainder(headings_rad[k] - heading, 2.0 * std::numbers::pi)) < 1e-6) ih = k;
   if (ih == headings_rad.size()) return std::nullopt;
   const std::size_t nt = tz_s.size(), nh = hs_m.size();
-  // In Hs: linear on the value per metre of Hs (a linear system's is constant); the value per
-  // metre at the largest Hs is held beyond it, and at the smallest below it.
+  // In Hs: the standard deviations linear on their value per metre of Hs (a linear system's is
+  // constant; held beyond the grid); the line utilisation, which starts from its pretension at
+  // Hs 0, linear in Hs from there through the grid's values and along the last slope beyond.
   auto along_hs = [&](std::size_t it) {
-    const auto row = [&](std::size_t is) { return scaled(values[(ih * nt + it) * nh + is], 1.0 / hs_m[is]); };
-    if (nh == 1) return scaled(row(0), hs);
-    const auto [k, t] = bracket(hs_m, hs);
-    return scaled(blend(row(k - 1), row(k), t), hs);
+    const auto at_index = [&](std::size_t is) -> const GridValues& { return values[(ih * nt + it) * nh + is]; };
+    GridValues out;
+    const auto [k, t] = nh == 1 ? std::pair<std::size_t, double>{0, 0.0} : bracket(hs_m, hs);
+    for (std::size_t d = 0; d < 6; ++d) {
+      const double lo = at_index(nh == 1 ? 0 : k - 1).std[d] / hs_m[nh == 1 ? 0 : k - 1];
+      const double hi = at_index(nh == 1 ? 0 : k).std[d] / hs_m[nh == 1 ? 0 : k];
+      out.std[d] = hs * ((1.0 - t) * lo + t * hi);
+    }
+    // Utilisation nodes: (0, rest), then the grid's; piecewise linear, the last slope beyond.
+    std::vector<double> x{0.0}, y{rest_line_utilisation};
+    for (std::size_t is = 0; is < nh; ++is) {
+      x.push_back(hs_m[is]);
+      y.push_back(at_index(is).line_utilisation);
+    }
+    std::size_t q = 1;
+    while (q + 1 < x.size() && x[q] < hs) ++q;
+    out.line_utilisation = y[q - 1] + (y[q] - y[q - 1]) * (hs - x[q - 1]) / (x[q] - x[q - 1]);
+    return out;
   };
   if (extrapolated) *extrapolated = hs > hs_m.back() * (1.0 + 1e-9);
   if (nt == 1) return along_hs(0);
@@ -82,11 +92,37 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
   require_ascending(r.tz_s, "tz_s", "periods");
   require_ascending(r.hs_m, "hs_m", "wave heights");
   if (r.headings_rad.empty()) throw InputError("headings_deg", "", "no heading given");
+  // The grid scales what it holds with the sea state's Hs; free long waves at the berth do not
+  // scale with it.
+  if (berth.long_waves)
+    throw InputError(berth.name, "field long_waves",
+                     "a grid of sea states scales the responses with Hs, and the berth's free long waves do not scale: "
+                     "run them with `moored`, or leave [long_waves] out of the berth file for the grid");
   MooredResponseGrid g;
+  {
+    const PointForces at_rest = mooring_forces(berth.lines, berth.fenders, hydro::Vector6::Zero(), hydro::Vector6::Zero());
+    for (std::size_t l = 0; l < berth.lines.size(); ++l)
+      g.rest_line_utilisation = std::max(g.rest_line_utilisation, at_rest.line_tension_n[l] / berth.lines[l].breaking_load_n);
+  }
   const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
-  // A short-crested sea keeps its mean direction as asked; a long-crested one takes the
-  // database's nearest heading.
-  for (double h : r.headings_rad) g.headings_rad.push_back(short_crested ? h : db.heading_rad[nearest_heading(db, h)]);
+  // The grid keeps the headings as asked (the study's sea-state model meets them there). Each is
+  // checked before any run: long-crested against the database's nearest heading, short-crested
+  // by drawing its directions as the runs will (the same seed, the same draws).
+  g.headings_rad = r.headings_rad;
+  std::vector<double> used_deg;
+  for (double h : r.headings_rad) {
+    if (short_crested) {
+      waves::SpectrumParameters p;
+      p.shape = waves::SpectrumShape::pierson_moskowitz;
+      p.hs_m = 1.0;
+      p.period_s = tp_over_tz * r.tz_s.front();
+      p.period_kind = waves::PeriodKind::tp;
+      (void)wave_components_spread(db, h, r.spreading, waves::make_spectrum(p), 0.25, 1.6, MooredSeaState{}.components, r.seed);
+      used_deg.push_back(h * deg);
+    } else {
+      used_deg.push_back(db.heading_rad[nearest_heading(db, h)] * deg);
+    }
+  }
   g.tz_s = r.tz_s;
   g.hs_m = r.hs_m;
   const std::size_t nb = g.headings_rad.size(), nt = g.tz_s.size(), nh = g.hs_m.size();
@@ -148,14 +184,14 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
     }
   }
   g.notes.push_back(fmt::format(
-      "moored grid at {}: {} runs (headings {} deg, Tz {} s, Hs {} m; Pierson-Moskowitz, Tp = 1.4049 Tz; {:g} h records "
+      "moored grid at {}: {} runs (headings {} deg, run at {} deg, Tz {} s, Hs {} m; Pierson-Moskowitz, Tp = 1.4049 Tz; {:g} h records "
       "after a 300 s start-up, seed {}{}); statistics interpolated linearly in Tz and, per metre of Hs, in Hs "
       "(docs/mooring.md, \"A moored vessel in a study\")",
       berth.name, grid_runs, fmt::join([&] {
         std::vector<double> d;
         for (double h : g.headings_rad) d.push_back(h * deg);
         return d;
-      }(), ", "), fmt::join(g.tz_s, ", "), fmt::join(g.hs_m, ", "), r.duration_s / 3600.0, r.seed,
+      }(), ", "), fmt::join(used_deg, ", "), fmt::join(g.tz_s, ", "), fmt::join(g.hs_m, ", "), r.duration_s / 3600.0, r.seed,
       short_crested ? fmt::format("; short-crested, {} with exponent {:g}", waves::to_string(r.spreading.kind), r.spreading.exponent)
                     : std::string()));
   if (!g.checks.empty()) {

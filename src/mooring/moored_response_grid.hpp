@@ -1,6 +1,6 @@
 // A berthed ship's responses on a grid of sea states (docs/mooring.md, "A moored vessel in a
-// study"): time-domain runs at every (heading, Tz, Hs) of the grid, in parallel, from one
-// Cummins model (one set of retardation functions); each criterion's statistic is then
+// study"): time-domain runs at every (heading, Tz, Hs) of the grid, in parallel, on one
+// database (each run builds its retardation functions, 14 ms); each criterion's statistic is then
 // interpolated between the grid's sea states, so that a study's limiting-Hs search, scatter
 // workability and job durations run on a moored ship as on a free-floating one. A few extra
 // runs between grid points estimate the interpolation error.
@@ -51,20 +51,24 @@ struct GridCheck {
 };
 
 struct MooredResponseGrid {
-  std::vector<double> headings_rad;  ///< the database's headings used
+  std::vector<double> headings_rad;  ///< as requested (a long-crested run takes the database's nearest, within 5 deg)
   std::vector<double> tz_s, hs_m;
   std::vector<GridValues> values;    ///< [(ih * ntz + it) * nhs + is]
+  double rest_line_utilisation = 0.0;  ///< the worst line's pretension over its breaking load, at rest
   std::vector<GridCheck> checks;
   std::vector<std::string> notes;
 
-  /// The values at a sea state between grid points: linear in Tz, and in Hs linear on the value
-  /// per metre of Hs (exact for a linear system); beyond the largest Hs the value per metre is
-  /// held (`extrapolated` set). std::nullopt for a heading not on the grid; InputError-free.
+  /// The values at a sea state between grid points: linear in Tz; in Hs, the standard
+  /// deviations linear on their value per metre of Hs (exact for a linear system; held per metre
+  /// below the smallest and above the largest Hs), the line utilisation linear in Hs from its
+  /// value at rest (at Hs 0) through the grid's, along its last slope beyond. `extrapolated` is
+  /// set above the largest Hs. std::nullopt for a heading not on the grid.
   [[nodiscard]] std::optional<GridValues> at(double heading_rad, double tz_s, double hs_m, bool* extrapolated = nullptr) const;
 };
 
-/// Runs the grid (InputError for a heading the database lacks, periods or heights not
-/// ascending and positive, more than max_grid_runs runs).
+/// Runs the grid. Before any run: InputError for a heading the database lacks (long-crested:
+/// none within 5 deg; short-crested: a drawn direction beyond its headings), periods or heights
+/// not ascending and positive, more than max_grid_runs runs.
 [[nodiscard]] MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& berth,
                                                       const MooredGridRequest& request, const Progress& progress);
 

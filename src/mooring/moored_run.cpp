@@ -38,7 +38,10 @@ std::size_t nearest_heading(const hydro::HydroDB& db, double heading_rad) {
 
 MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredSeaState& sea, double output_step_s,
                      const Qtf* qtf) {
-  const std::size_t ib = nearest_heading(db, sea.heading_rad);
+  const bool short_crested = sea.spreading.kind != waves::SpreadingKind::long_crested;
+  // Long-crested: the database's nearest heading; short-crested: every direction the spreading
+  // draws, each checked as it is drawn.
+  const std::size_t ib = short_crested ? 0 : nearest_heading(db, sea.heading_rad);
   CumminsModel model = cummins_model(db);
   model.lines = berth.lines;
   model.fenders = berth.fenders;
@@ -47,14 +50,14 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   p.hs_m = sea.hs_m;
   p.period_s = sea.tp_s;
   p.period_kind = waves::PeriodKind::tp;
-  const bool short_crested = sea.spreading.kind != waves::SpreadingKind::long_crested;
   WaveComponents comps = short_crested ? wave_components_spread(db, sea.heading_rad, sea.spreading, waves::make_spectrum(p),
                                                                 0.25, 1.6, sea.components, sea.seed)
                                        : wave_components(db, ib, waves::make_spectrum(p), 0.25, 1.6, sea.components, sea.seed);
   // A full QTF replaces Newman's approximation (docs/mooring.md, "A full QTF").
   std::size_t qtf_pairs = 0;
-  if (qtf && sea.second_order) {
-    if (short_crested) throw InputError("--qtf", "", "a QTF is used for long-crested seas only (leave out --spreading)");
+  if (qtf && short_crested) throw InputError("--qtf", "", "a QTF is used for long-crested seas only (leave out --spreading)");
+  if (qtf && !sea.second_order) throw InputError("--qtf", "", "a QTF is the second-order force: leave out --first-order-only");
+  if (qtf) {
     comps.drift_per_amplitude_squared.clear();
     const auto slow = qtf_slow_components(*qtf, qtf_heading(*qtf, db.heading_rad[ib]), comps.omega_rad_s, comps.amplitude_m,
                                           comps.phase_rad, BoundWaveOptions{}.omega_max_rad_s);

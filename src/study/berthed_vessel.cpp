@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "mooring/io/berth_reader.hpp"
 #include "mooring/io/moored_ship.hpp"
 #include "mooring/moored_response_grid.hpp"
@@ -27,6 +28,9 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
                        const operability::CriteriaSet& set, VesselResponses& responses, const Progress& progress) {
   mooring::require_moored_criteria(set);
   const mooring::Berth berth = mooring::read_berth(vs.berth);
+  for (const auto& c : set.criteria)
+    if (c.response == operability::Response::line_utilisation && berth.lines.empty())
+      throw InputError(set.file, "criterion " + c.name, fmt::format("line-utilisation: berth {} ({}) has no lines", berth.name, vs.berth));
   const bool wamit = vs.source == VesselSource::wamit;
   // A short-crested sea needs the database on every heading it reaches: 0 to 180 deg, mirrored beyond.
   std::vector<double> headings = spec.heading_rad;

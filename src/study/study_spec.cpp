@@ -1,5 +1,6 @@
 #include "study/study_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -171,6 +172,9 @@ StudySpec read_study(const std::string& path) {
         throw InputError(path, "field " + v.field("berth"), "a berthed vessel needs a vessel folder or a WAMIT case");
       if (vs.heading_policy == operability::HeadingPolicy::geographic)
         throw InputError(path, "field " + v.field("berth"), "a berthed ship lies at its quay: heading_policy cannot be geographic");
+      if (vs.hydrodynamics)
+        throw InputError(path, "field " + v.field("hydrodynamics"),
+                         "a berthed vessel takes its folder's own [hydrodynamics] method (the berth's runs read the folder)");
       if (s.limits.shape != waves::SpectrumShape::pierson_moskowitz)
         throw InputError(path, "field " + v.field("berth"),
                          "the berth's time-domain grid is of Pierson-Moskowitz seas: [spectrum] must be shape = "
@@ -181,6 +185,8 @@ StudySpec read_study(const std::string& path) {
   }
   if (s.vessels.empty()) throw InputError(path, "vessel", "no [[vessel]] entries");
   if (auto m = t.optional_table("moored")) {
+    if (std::none_of(s.vessels.begin(), s.vessels.end(), [](const VesselSpec& v) { return !v.berth.empty(); }))
+      throw InputError(path, "field moored", "[moored] is the grid of berthed vessels, and no [[vessel]] has a berth");
     m->check_keys({"tz_s", "hs_m", "duration_h", "seed", "second_order", "check_points"});
     auto ascending = [&](const char* key) {
       const std::vector<double> v = m->numbers(key);

@@ -127,8 +127,12 @@ TEST(BerthLimits, Sea21MotionCriteriaOverHeadingsWithTheInterpolationCheck) {
                 cell.governing.c_str());
     for (int i = 0; i < 2; ++i) EXPECT_NEAR(cell.limiting_hs_m[i], expected[i], 0.006 + 0.01 * expected[i]) << i;
   }
-  for (const auto& ch : limits.checks) {
+  for (std::size_t h = 0; h < limits.checks.size(); ++h) {
+    const auto& ch = limits.checks[h];
     EXPECT_DOUBLE_EQ(ch.tz_s, 7.0);
+    // The interpolation the job engine makes: the mean of the same heading's Tz 6 and 8 s limits.
+    EXPECT_DOUBLE_EQ(ch.interpolated_hs_m, 0.5 * (limits.cells[2 * h].all_hs_m + limits.cells[2 * h + 1].all_hs_m));
+    EXPECT_DOUBLE_EQ(ch.heading_deg, limits.cells[2 * h].heading_deg);
     const auto [surge, roll_deg] = unit_values(ch.heading_deg * std::numbers::pi / 180.0, 7.0);
     EXPECT_NEAR(ch.direct_hs_m, std::min({8.0, 0.3 / surge, 2.0 / roll_deg}), 0.006 + 0.01 * ch.direct_hs_m);
     std::printf("midpoint Tz 7 s at %.0f deg: direct %.3f m, interpolated %.3f m\n", ch.heading_deg, ch.direct_hs_m,

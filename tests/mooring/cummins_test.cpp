@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "hydro/io/wamit.hpp"
 #include "mooring/cummins.hpp"
 #include "mooring/retardation.hpp"
@@ -204,4 +205,49 @@ TEST(Cummins, ShortCrestedSeasReproduceTheFrequencyDomain) {
     EXPECT_NEAR(same, 1.0, 0.02) << d;
     EXPECT_NEAR(spectral, 1.0, 0.10) << d;
   }
+}
+
+TEST(Cummins, DirectionsBeyondTheDatabaseAreMirroredShiftedOrTakenAcrossTheSeam) {
+  WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
+  const hydro::HydroDB db = tanker();  // headings 0 .. 180 deg
+  const double w = 0.6, d = pi / 180.0;
+  const auto at160 = mooring::excitation_at_direction(db, w, 160 * d);
+  // 200 deg (and -160 deg, the same direction) is the mirror of 160 deg: surge, heave and pitch
+  // kept, sway, roll and yaw of opposite sign.
+  for (double b : {200.0, -160.0}) {
+    const auto f = mooring::excitation_at_direction(db, w, b * d);
+    for (int dof = 0; dof < 6; ++dof) {
+      const double sign = (dof == 1 || dof == 3 || dof == 5) ? -1.0 : 1.0;
+      EXPECT_NEAR(std::abs(f(dof) - sign * at160(dof)), 0.0, 1e-9 * std::abs(at160(dof)) + 1e-6) << b << " " << dof;
+    }
+  }
+  // 160 deg plus a turn is 160 deg.
+  EXPECT_NEAR(std::abs(mooring::excitation_at_direction(db, w, (160 + 360) * d)(2) - at160(2)), 0.0, 1e-6);
+  // The same ship on a database around the whole circle (0 .. 350 deg, the other side written
+  // as the mirror): across its seam, at 355 deg, the interpolation between 350 and 0 deg equals
+  // the half-circle database's mirror of 5 deg.
+  hydro::HydroDB full = db;
+  full.heading_rad.clear();
+  for (int b = 0; b < 360; b += 10) full.heading_rad.push_back(b * d);
+  full.excitation.assign(db.omega_rad_s.size() * full.heading_rad.size(), hydro::ComplexVector6::Zero());
+  for (std::size_t iw = 0; iw < db.omega_rad_s.size(); ++iw)
+    for (std::size_t ib = 0; ib < full.heading_rad.size(); ++ib)
+      full.excitation_at(iw, ib) = mooring::excitation_at_direction(db, db.omega_rad_s[iw], full.heading_rad[ib]);
+  full.mean_drift.clear();
+  const auto seam = mooring::excitation_at_direction(full, w, 355 * d);
+  const auto mirror = mooring::excitation_at_direction(db, w, 355 * d);
+  for (int dof = 0; dof < 6; ++dof)
+    EXPECT_NEAR(std::abs(seam(dof) - mirror(dof)), 0.0, 1e-6 * std::abs(db.excitation_at(10, 0)(dof)) + 1e-3) << dof;
+  EXPECT_THROW((void)mooring::excitation_at_direction(
+                   [&] {
+                     hydro::HydroDB part = db;  // 0 .. 90 deg only: 120 deg is beyond it
+                     part.heading_rad.resize(10);
+                     part.excitation.clear();
+                     for (std::size_t iw = 0; iw < db.omega_rad_s.size(); ++iw)
+                       for (std::size_t ib = 0; ib < 10; ++ib) part.excitation.push_back(db.excitation_at(iw, ib));
+                     part.mean_drift.clear();
+                     return part;
+                   }(),
+                   w, 120 * d),
+               workability::InputError);
 }

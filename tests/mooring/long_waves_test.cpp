@@ -159,12 +159,20 @@ TEST(LongWaves, ForceAgainstThePressureOnTheTankersMesh) {
       const double kx = k * std::cos(beta_deg * pi / 180), ky = k * std::sin(beta_deg * pi / 180);
       const auto model = mooring::long_wave_force(body, kx, ky);
       const auto exact = mesh_force(kx, ky);
-      for (int d : {0, 1, 2, 3, 4}) {
+      for (int d : {0, 1, 2, 3, 4, 5}) {
         const double scale = std::abs(exact(d));
         if (scale < 1e-3 * std::abs(exact(d < 3 ? 2 : 4))) continue;  // a component the heading leaves out
         const double err = std::abs(model(d) - exact(d)) / scale;
         std::printf("  T %.0f s, beta %.0f deg, DOF %d: |model| %.4g, |mesh| %.4g, error %.2f %%\n", period, beta_deg,
                     d + 1, std::abs(model(d)), scale, 100 * err);
+        // Yaw's moment over the length takes the waterplane's equivalent length for the
+        // volume's: exact in beam waves (the arm of the centre of buoyancy), about 20 % high at
+        // 150 deg (docs/mooring.md, "The force of a long wave").
+        const bool oblique_yaw = d == 5 && beta_deg != 90.0;
+        if (oblique_yaw) {
+          EXPECT_LT(err, 0.25) << period << " s, " << beta_deg << " deg, yaw";
+          continue;
+        }
         if (period >= 120.0) {
           EXPECT_LT(err, 0.025) << period << " s, " << beta_deg << " deg, DOF " << d + 1;
         }
