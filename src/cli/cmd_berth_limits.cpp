@@ -22,6 +22,7 @@
 #include "mooring/berth_limits.hpp"
 #include "mooring/io/berth_criteria.hpp"
 #include "mooring/io/moored_ship.hpp"
+#include "mooring/moored_run.hpp"
 #include "workability/io/criteria_reader.hpp"
 
 namespace {
@@ -57,17 +58,12 @@ void run_berth_limits(const BerthLimitsOptions& o, const workability::Progress& 
   r.check_interpolation = o.check_interpolation;
   r.spreading = {waves::parse_spreading_kind(o.spreading, "--spreading", ""), o.spreading_exponent};
   throw_if_invalid(waves::validate(r.spreading), "--spreading-exponent", "");
-  // A short-crested sea needs the database on every heading, 0 to 180 deg (mirrored beyond).
-  std::vector<double> ship_headings = r.headings_rad;
-  if (r.spreading.kind != waves::SpreadingKind::long_crested) {
-    ship_headings.clear();
-    for (int d = 0; d <= 180; d += 10) ship_headings.push_back(d * deg);
-  }
   r.duration_s = o.duration_h * 3600.0;
   r.seed = o.seed;
   r.second_order = !o.first_order_only;
   r.threads = o.threads;
-  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, ship_headings, berth, o.berth, progress);
+  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, mooring::database_headings(r.headings_rad, r.spreading),
+                                                        berth, o.berth, progress);
   progress.say(fmt::format("berth-limits: {} periods x {} headings at {} by bisection on Hs ...", r.tz_s.size(),
                            r.headings_rad.size(), berth.name));
   const mooring::BerthLimits limits = mooring::berth_limiting_hs(ship.db, berth, criteria, r);

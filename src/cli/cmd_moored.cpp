@@ -34,13 +34,8 @@ void run_moored_command(const MooredOptions& o, const workability::Progress& pro
   const mooring::Berth berth = mooring::read_berth(o.berth);
   const waves::Spreading spreading{waves::parse_spreading_kind(o.spreading, "--spreading", ""), o.spreading_exponent};
   throw_if_invalid(waves::validate(spreading), "--spreading-exponent", "");
-  // A short-crested sea needs the database on every heading, 0 to 180 deg (mirrored beyond).
-  std::vector<double> headings{o.heading_deg * deg};
-  if (spreading.kind != waves::SpreadingKind::long_crested) {
-    headings.clear();
-    for (int d = 0; d <= 180; d += 10) headings.push_back(d * deg);
-  }
-  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, headings, berth, o.berth, progress);
+  const mooring::MooredShip ship = mooring::moored_ship(o.wamit, o.vessel, mooring::database_headings({o.heading_deg * deg}, spreading),
+                                                        berth, o.berth, progress);
   const hydro::HydroDB& db = ship.db;
   const std::string& source = ship.source;
   mooring::MooredSeaState sea;

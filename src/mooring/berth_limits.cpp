@@ -14,8 +14,6 @@
 namespace workability::mooring {
 
 namespace {
-/// Pierson-Moskowitz: Tp / Tz (docs/method.md).
-constexpr double tp_over_tz = 1.4049;
 
 /// Each criterion's measure of one run, in the order of `names` (the motions' after the four
 /// berth criteria).
@@ -35,10 +33,7 @@ std::vector<double> measures(const MooredRun& run, const Berth& berth, const std
   for (const MotionCriterion& mc : motions) {
     // The record's statistics are in m and deg; the criterion in m and rad.
     const double std_si = run.statistics[static_cast<std::size_t>(mc.dof)].std * (mc.dof < 3 ? 1.0 : std::numbers::pi / 180.0);
-    const double factor = mc.statistic == waves::Statistic::significant ? 2.0
-                          : mc.statistic == waves::Statistic::rms       ? 1.0
-                                                                        : 2.0 * std::numbers::sqrt2;
-    out.push_back(factor * std_si);
+    out.push_back(record_statistic(mc.statistic, std_si));
   }
   return out;
 }
@@ -78,20 +73,9 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
       throw InputError("--tz", "", "periods must be positive and ascending");
   if (r.headings_rad.empty() || r.headings_rad.size() > max_berth_headings)
     throw InputError("--heading-deg", "", fmt::format("{} headings; give 1 to {}", r.headings_rad.size(), max_berth_headings));
-  // The database's headings every run uses (refused before any run when one is not near).
-  const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
-  for (double h : r.headings_rad) {
-    if (short_crested) {
-      // Every direction the runs will draw (the same seed), checked before any run.
-      waves::SpectrumParameters p;
-      p.shape = waves::SpectrumShape::pierson_moskowitz;
-      p.hs_m = 1.0;
-      p.period_s = tp_over_tz * (r.tz_s.empty() ? 8.0 : r.tz_s.front());
-      p.period_kind = waves::PeriodKind::tp;
-      (void)wave_components_spread(db, h, r.spreading, waves::make_spectrum(p), 0.25, 1.6, MooredSeaState{}.components, r.seed);
-    }
-    out.headings_deg.push_back((short_crested ? h : db.heading_rad[nearest_heading(db, h)]) * 180.0 / std::numbers::pi);
-  }
+  // The directions every run uses, refused before any run when the database does not hold them.
+  for (double h : r.headings_rad)
+    out.headings_deg.push_back(checked_run_heading(db, h, r.spreading, r.seed) * 180.0 / std::numbers::pi);
 
   // One search per (heading, period), the grid's periods first, then the midpoints to check.
   struct Job {

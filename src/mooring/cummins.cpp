@@ -67,6 +67,18 @@ void sparse_kernel(State& s) {
     }
 }
 
+/// A table of slow forces (drift, long waves) at `slow_step` covering `n_force` quarter-step
+/// samples, and the bracketing slow samples with the weight of the later one at sample i: the
+/// slow table is added to the quarter-step table linearly between its samples.
+std::size_t slow_table_size(std::size_t n_force, double force_step, double slow_step) {
+  return static_cast<std::size_t>(std::ceil(force_step * static_cast<double>(n_force) / slow_step)) + 2;
+}
+std::pair<std::size_t, double> slow_sample(std::size_t i, double force_step, double slow_step, std::size_t n_slow) {
+  const double u = force_step * static_cast<double>(i) / slow_step;
+  const auto j = std::min(static_cast<std::size_t>(u), n_slow - 2);
+  return {j, u - static_cast<double>(j)};
+}
+
 Vector6 force_at(const State& s, double t) {
   if (s.force.empty()) return Vector6::Zero();
   const double u = t / s.force_step;
@@ -352,7 +364,7 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
     // one-minute period) and added to the quarter-step table.
     if (o.second_order && !waves.drift_per_amplitude_squared.empty()) {
       const double slow_step = 0.5;
-      const auto n_slow = static_cast<std::size_t>(std::ceil(s.force_step * static_cast<double>(n_force) / slow_step)) + 2;
+      const std::size_t n_slow = slow_table_size(n_force, s.force_step, slow_step);
       for (int dof : {0, 1, 5}) {
         const std::size_t nc = waves.omega_rad_s.size();
         std::vector<std::complex<double>> rot(nc), step(nc);
@@ -376,9 +388,7 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
           slow[i] = std::norm(zp) - std::norm(zm);
         }
         for (std::size_t i = 0; i < n_force; ++i) {
-          const double u = s.force_step * static_cast<double>(i) / slow_step;
-          const auto j = std::min(static_cast<std::size_t>(u), n_slow - 2);
-          const double f = u - static_cast<double>(j);
+          const auto [j, f] = slow_sample(i, s.force_step, slow_step, n_slow);
           s.force[i](dof) += (1.0 - f) * slow[j] + f * slow[j + 1];
         }
       }
@@ -387,7 +397,7 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
     // of a 20 s wave's amplitude and 0.1 % at one minute.
     if (!waves.long_waves.empty()) {
       const double slow_step = 1.0;
-      const auto n_slow = static_cast<std::size_t>(std::ceil(s.force_step * static_cast<double>(n_force) / slow_step)) + 2;
+      const std::size_t n_slow = slow_table_size(n_force, s.force_step, slow_step);
       // Thousands of bound-wave pairs: the phasors and forces as plain arrays, one sweep per
       // sample, so that the sums vectorise.
       const std::size_t nc = waves.long_waves.size();
@@ -425,9 +435,7 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
         }
       }
       for (std::size_t i = 0; i < n_force; ++i) {
-        const double u = s.force_step * static_cast<double>(i) / slow_step;
-        const auto j = std::min(static_cast<std::size_t>(u), n_slow - 2);
-        const double f = u - static_cast<double>(j);
+        const auto [j, f] = slow_sample(i, s.force_step, slow_step, n_slow);
         s.force[i] += (1.0 - f) * slow[j] + f * slow[j + 1];
       }
     }

@@ -17,7 +17,6 @@ namespace workability::mooring {
 
 namespace {
 constexpr double deg = 180.0 / std::numbers::pi;
-constexpr double tp_over_tz = 1.4049;  // Pierson-Moskowitz (docs/method.md)
 
 void require_ascending(const std::vector<double>& v, const char* option, const char* what) {
   if (v.empty()) throw InputError(option, "", fmt::format("no {} given", what));
@@ -105,24 +104,11 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
       g.rest_line_utilisation = std::max(g.rest_line_utilisation, at_rest.line_tension_n[l] / berth.lines[l].breaking_load_n);
   }
   const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
-  // The grid keeps the headings as asked (the study's sea-state model meets them there). Each is
-  // checked before any run: long-crested against the database's nearest heading, short-crested
-  // by drawing its directions as the runs will (the same seed, the same draws).
+  // The grid keeps the headings as asked (the study's sea-state model meets them there); the
+  // direction each run uses is checked before any run.
   g.headings_rad = r.headings_rad;
   std::vector<double> used_deg;
-  for (double h : r.headings_rad) {
-    if (short_crested) {
-      waves::SpectrumParameters p;
-      p.shape = waves::SpectrumShape::pierson_moskowitz;
-      p.hs_m = 1.0;
-      p.period_s = tp_over_tz * r.tz_s.front();
-      p.period_kind = waves::PeriodKind::tp;
-      (void)wave_components_spread(db, h, r.spreading, waves::make_spectrum(p), 0.25, 1.6, MooredSeaState{}.components, r.seed);
-      used_deg.push_back(h * deg);
-    } else {
-      used_deg.push_back(db.heading_rad[nearest_heading(db, h)] * deg);
-    }
-  }
+  for (double h : r.headings_rad) used_deg.push_back(checked_run_heading(db, h, r.spreading, r.seed) * deg);
   g.tz_s = r.tz_s;
   g.hs_m = r.hs_m;
   const std::size_t nb = g.headings_rad.size(), nt = g.tz_s.size(), nh = g.hs_m.size();
@@ -249,12 +235,7 @@ class MooredModel final : public operability::SeaStateModel {
       messages.push_back(fmt::format("moored grid: Hs above the grid's {:g} m: responses per metre of Hs held from there",
                                      grid_->hs_m.back()));
     if (c.response == operability::Response::line_utilisation) return v->line_utilisation;  // record-max
-    const double sigma = v->std[static_cast<std::size_t>(c.dof)];
-    switch (c.statistic.statistic) {
-      case waves::Statistic::significant: return 2.0 * sigma;
-      case waves::Statistic::rms: return sigma;
-      default: return 2.0 * std::numbers::sqrt2 * sigma;  // characteristic (require_moored_criteria)
-    }
+    return record_statistic(c.statistic.statistic, v->std[static_cast<std::size_t>(c.dof)]);
   }
 
  private:

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -36,6 +37,30 @@ std::size_t nearest_heading(const hydro::HydroDB& db, double heading_rad) {
   return ib;
 }
 
+double checked_run_heading(const hydro::HydroDB& db, double heading_rad, const waves::Spreading& spreading, unsigned seed) {
+  if (spreading.kind == waves::SpreadingKind::long_crested) return db.heading_rad[nearest_heading(db, heading_rad)];
+  // The draws do not depend on the spectrum: any serves.
+  (void)wave_components_spread(db, heading_rad, spreading, waves::make_spectrum(waves::SpectrumParameters{}), 0.25, 1.6,
+                               MooredSeaState{}.components, seed);
+  return heading_rad;
+}
+
+std::vector<double> database_headings(const std::vector<double>& headings_rad, const waves::Spreading& spreading) {
+  if (spreading.kind == waves::SpreadingKind::long_crested) return headings_rad;
+  std::vector<double> all;
+  for (int d = 0; d <= 180; d += 10) all.push_back(d / deg);
+  return all;
+}
+
+double record_statistic(waves::Statistic statistic, double std) {
+  if (statistic != waves::Statistic::significant && statistic != waves::Statistic::characteristic &&
+      statistic != waves::Statistic::rms)
+    throw std::invalid_argument("record_statistic: significant, characteristic or rms only");
+  waves::SpectralMoments m;
+  m.m0 = std * std;
+  return waves::statistic_value({statistic}, m);
+}
+
 MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredSeaState& sea, double output_step_s,
                      const Qtf* qtf) {
   const bool short_crested = sea.spreading.kind != waves::SpreadingKind::long_crested;
@@ -67,15 +92,17 @@ MooredRun run_moored(const hydro::HydroDB& db, const Berth& berth, const MooredS
   // Long waves (docs/mooring.md, "Long waves"): the bound long waves belong to the second-order
   // force; free long waves at the berth are a sea of their own, with phases of their own.
   std::size_t bound_pairs = 0;
+  const bool long_waves = (sea.second_order && berth.bound_long_waves) || berth.long_waves;
+  const LongWaveBody body = long_waves ? long_wave_body(db) : LongWaveBody{};
   if (sea.second_order && berth.bound_long_waves) {
-    const auto bound = bound_long_waves(long_wave_body(db), comps.omega_rad_s, comps.amplitude_m, comps.phase_rad,
+    const auto bound = bound_long_waves(body, comps.omega_rad_s, comps.amplitude_m, comps.phase_rad,
                                         short_crested ? comps.heading_rad : std::vector<double>{db.heading_rad[ib]},
                                         berth.water_depth_m);
     bound_pairs = bound.size();
     comps.long_waves.insert(comps.long_waves.end(), bound.begin(), bound.end());
   }
   if (berth.long_waves) {
-    const auto free = free_long_waves(long_wave_body(db), *berth.long_waves, berth.water_depth_m, sea.seed + 7919U);
+    const auto free = free_long_waves(body, *berth.long_waves, berth.water_depth_m, sea.seed + 7919U);
     comps.long_waves.insert(comps.long_waves.end(), free.begin(), free.end());
   }
   CumminsOptions o;

@@ -11,6 +11,7 @@
 #include "mooring/io/berth_reader.hpp"
 #include "mooring/qtf.hpp"
 #include "waves/sea_state.hpp"
+#include "waves/statistics.hpp"
 
 namespace workability::mooring {
 
@@ -41,9 +42,29 @@ struct MooredRun {
   std::vector<std::string> notes;
 };
 
+/// Pierson-Moskowitz: Tp / Tz (docs/method.md), the relation every run at a berth takes its
+/// peak period from.
+inline constexpr double tp_over_tz = 1.4049;
+
 /// The database's heading nearest to `heading_rad`; InputError (file "--heading-deg") when it
 /// is more than 5 deg away.
 [[nodiscard]] std::size_t nearest_heading(const hydro::HydroDB& db, double heading_rad);
+
+/// The direction a run at `heading_rad` uses, checked before any run (InputError, file
+/// "--heading-deg"): long-crested, the database's nearest heading within 5 deg; short-crested,
+/// the heading itself, once every direction the run will draw (the same seed, the same draws)
+/// lies within the database's headings.
+[[nodiscard]] double checked_run_heading(const hydro::HydroDB& db, double heading_rad, const waves::Spreading& spreading,
+                                         unsigned seed);
+
+/// The headings a ship's database needs for runs at `headings_rad`: those, or for a short-crested
+/// sea every 10 deg from 0 to 180 (mirrored beyond, docs/mooring.md, "Short-crested seas").
+[[nodiscard]] std::vector<double> database_headings(const std::vector<double>& headings_rad,
+                                                    const waves::Spreading& spreading);
+
+/// A statistic of a record from its standard deviation: significant (2 std), characteristic
+/// (2 sqrt(2) std) or rms (std); std::invalid_argument for the others.
+[[nodiscard]] double record_statistic(waves::Statistic statistic, double std);
 
 /// Simulates `startup` (5 min, the wave force ramped in over its first half) and then the
 /// duration; reports from the end of the start-up. The database must reach 0.25 to 1.6 rad/s

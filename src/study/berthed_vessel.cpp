@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
-#include <numbers>
 
 #include <fmt/format.h>
 
@@ -11,6 +10,7 @@
 #include "mooring/io/berth_reader.hpp"
 #include "mooring/io/moored_ship.hpp"
 #include "mooring/moored_response_grid.hpp"
+#include "mooring/moored_run.hpp"
 
 namespace workability::study {
 
@@ -32,14 +32,9 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
     if (c.response == operability::Response::line_utilisation && berth.lines.empty())
       throw InputError(set.file, "criterion " + c.name, fmt::format("line-utilisation: berth {} ({}) has no lines", berth.name, vs.berth));
   const bool wamit = vs.source == VesselSource::wamit;
-  // A short-crested sea needs the database on every heading it reaches: 0 to 180 deg, mirrored beyond.
-  std::vector<double> headings = spec.heading_rad;
-  if (spec.limits.spreading.kind != waves::SpreadingKind::long_crested) {
-    headings.clear();
-    for (int d = 0; d <= 180; d += 10) headings.push_back(d * std::numbers::pi / 180.0);
-  }
   const mooring::MooredShip ship =
-      mooring::moored_ship(wamit ? vs.path : std::string(), wamit ? std::string() : vs.path, headings, berth, vs.berth, progress);
+      mooring::moored_ship(wamit ? vs.path : std::string(), wamit ? std::string() : vs.path,
+                           mooring::database_headings(spec.heading_rad, spec.limits.spreading), berth, vs.berth, progress);
   mooring::MooredGridRequest r;
   r.headings_rad = spec.heading_rad;
   r.tz_s = spec.moored.tz_s.empty() ? default_moored_periods(need) : spec.moored.tz_s;
@@ -62,11 +57,9 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
     for (const auto& c : set.criteria) {
       const bool line = c.response == operability::Response::line_utilisation;
       if (line ? ch.dof != -1 : (ch.dof < 0 || ch.dof != static_cast<int>(c.dof))) continue;
-      const double factor = line                                                    ? 1.0
-                            : c.statistic.statistic == waves::Statistic::significant ? 2.0
-                            : c.statistic.statistic == waves::Statistic::rms      ? 1.0
-                                                                                  : 2.0 * std::sqrt(2.0);
-      const double e = factor * std::abs(ch.interpolated - ch.direct) / c.stop_limit;
+      // Each statistic is proportional to the standard deviation: the statistic of the difference.
+      const double difference = std::abs(ch.interpolated - ch.direct);
+      const double e = (line ? difference : mooring::record_statistic(c.statistic.statistic, difference)) / c.stop_limit;
       if (e > worst) {
         worst = e;
         where = fmt::format("{} at Tz {:g} s, Hs {:g} m", c.name, ch.tz_s, ch.hs_m);
