@@ -15,6 +15,7 @@
 #include "hydro/io/wamit.hpp"
 #include "mooring/berth_limits.hpp"
 #include "mooring/moored_run.hpp"
+#include "mooring_test_support.hpp"
 #include "test_support.hpp"
 
 namespace mooring = workability::mooring;
@@ -23,20 +24,7 @@ namespace hydro = workability::hydro;
 TEST(BerthLimits, LinearSurgeLimitIsTheLimitOverTheUnitSeasSurge) {
   WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
   const auto db = hydro::read_wamit((workability::test::shared_data() / "hydro/wamit-tanker/tanker").string());
-  mooring::Berth berth;
-  berth.name = "four lines";
-  berth.water_depth_m = 30.0;
-  for (double side : {-1.0, 1.0})
-    for (double end : {-1.0, 1.0}) {
-      mooring::MooringLine l;
-      l.name = "l";
-      l.fairlead_body_m = {end * 120.0, side * 10.0, 0.0};
-      l.bollard_earth_m = {end * 222.0, side * 10.0, 0.0};
-      l.unstretched_length_m = 100.0;
-      l.axial_stiffness_n = 6.2e7;
-      l.breaking_load_n = 5e6;
-      berth.lines.push_back(l);
-    }
+  const mooring::Berth berth = mooring::test::four_line_berth(5e6);
   mooring::BerthCriteria c;
   c.max_surge_peak_to_peak_m = 0.3;
   mooring::BerthLimitRequest r;
@@ -80,20 +68,7 @@ TEST(BerthLimits, Sea21MotionCriteriaOverHeadingsWithTheInterpolationCheck) {
   // every heading; the midpoint's limit is a run of its own.
   WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
   const auto db = hydro::read_wamit((workability::test::shared_data() / "hydro/wamit-tanker/tanker").string());
-  mooring::Berth berth;
-  berth.name = "four lines";
-  berth.water_depth_m = 30.0;
-  for (double side : {-1.0, 1.0})
-    for (double end : {-1.0, 1.0}) {
-      mooring::MooringLine l;
-      l.name = "l";
-      l.fairlead_body_m = {end * 120.0, side * 10.0, 0.0};
-      l.bollard_earth_m = {end * 222.0, side * 10.0, 0.0};
-      l.unstretched_length_m = 100.0;
-      l.axial_stiffness_n = 6.2e7;
-      l.breaking_load_n = 5e6;
-      berth.lines.push_back(l);
-    }
+  const mooring::Berth berth = mooring::test::four_line_berth(5e6);
   mooring::BerthCriteria c;
   c.motions.push_back({"surge", 0, workability::waves::Statistic::characteristic, 0.3});
   c.motions.push_back({"roll", 3, workability::waves::Statistic::characteristic, 2.0 * std::numbers::pi / 180.0});

@@ -129,12 +129,7 @@ TEST(Cummins, IrregularWavesReproduceTheFrequencyDomain) {
   WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
   const hydro::HydroDB db = tanker();
   const mooring::CumminsModel m = mooring::cummins_model(db);
-  waves::SpectrumParameters p;
-  p.shape = waves::SpectrumShape::pierson_moskowitz;
-  p.hs_m = 2.0;
-  p.period_s = 10.0;
-  p.period_kind = waves::PeriodKind::tp;
-  const waves::Spectrum s = waves::make_spectrum(p);
+  const waves::Spectrum s = pierson_moskowitz(2.0, 10.0);
   for (double heading : {pi, pi / 2}) {
     const std::size_t ib = heading_index(db, heading);
     const auto comps = mooring::wave_components(db, ib, s, 0.25, 1.6, 300, 7u);
@@ -167,12 +162,7 @@ TEST(Cummins, ShortCrestedSeasReproduceTheFrequencyDomain) {
   WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
   const hydro::HydroDB db = tanker();
   const mooring::CumminsModel m = mooring::cummins_model(db);
-  waves::SpectrumParameters p;
-  p.shape = waves::SpectrumShape::pierson_moskowitz;
-  p.hs_m = 2.0;
-  p.period_s = 10.0;
-  p.period_kind = waves::PeriodKind::tp;
-  const waves::Spectrum s = waves::make_spectrum(p);
+  const waves::Spectrum s = pierson_moskowitz(2.0, 10.0);
   const waves::Spreading spreading{waves::SpreadingKind::cos_2s, 8.0};
   const double mean = 150.0 * pi / 180.0;
   const auto comps = mooring::wave_components_spread(db, mean, spreading, s, 0.25, 1.6, 2000, 7u);

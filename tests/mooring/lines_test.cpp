@@ -30,16 +30,8 @@ mooring::MooringLine line(const Eigen::Vector3d& fairlead, const Eigen::Vector3d
   l.breaking_load_n = 1e7;
   return l;
 }
-/// The tanker held by two lines ahead and two astern, each 100 m long, EA 6.2e7 N, 2 %
-/// pretension: surge stiffness about 4 EA / L0 = 2.5e6 N/m, a surge period of about 40 s.
-std::vector<mooring::MooringLine> four_lines() {
-  std::vector<mooring::MooringLine> v;
-  for (double side : {-1.0, 1.0}) {
-    v.push_back(line({120.0, 10.0 * side, 0.0}, {222.0, 10.0 * side, 0.0}, 100.0, 6.2e7));
-    v.push_back(line({-120.0, 10.0 * side, 0.0}, {-222.0, 10.0 * side, 0.0}, 100.0, 6.2e7));
-  }
-  return v;
-}
+/// The tanker on its four taut lines (mooring_test_support.hpp).
+std::vector<mooring::MooringLine> four_lines() { return four_taut_lines(1e7); }
 }  // namespace
 
 TEST(Lines, TensionsForcesAndStiffnessByHand) {

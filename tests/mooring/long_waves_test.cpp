@@ -190,17 +190,7 @@ TEST(LongWaves, MooredTankerInOneFreeLongWaveAgainstTheFrequencyDomain) {
   mooring::CumminsModel m = mooring::cummins_model(db);
   // Four taut lines, fore and aft (surge stiffness 2.48e6 N/m); 10 % of critical in surge so that
   // the start settles.
-  for (double side : {-1.0, 1.0})
-    for (double end : {-1.0, 1.0}) {
-      mooring::MooringLine l;
-      l.name = "l";
-      l.fairlead_body_m = {120.0 * end, 10.0 * side, 0.0};
-      l.bollard_earth_m = {222.0 * end, 10.0 * side, 0.0};
-      l.unstretched_length_m = 100.0;
-      l.axial_stiffness_n = 6.2e7;
-      l.breaking_load_n = 1e7;
-      m.lines.push_back(l);
-    }
+  m.lines = mooring::test::four_taut_lines(1e7);
   const hydro::Matrix6 k_lines = mooring::mooring_stiffness(m.lines, {});
   const double surge_mass = m.inertia(0, 0);
   hydro::Matrix6 extra = hydro::Matrix6::Zero();

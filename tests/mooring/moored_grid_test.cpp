@@ -13,6 +13,7 @@
 #include "mooring/moored_response_grid.hpp"
 #include "mooring/moored_run.hpp"
 #include "response/equations_of_motion.hpp"
+#include "mooring_test_support.hpp"
 #include "test_support.hpp"
 #include "waves/spectrum.hpp"
 
@@ -21,30 +22,11 @@ namespace hydro = workability::hydro;
 namespace op = workability::operability;
 constexpr double pi = std::numbers::pi;
 
-namespace {
-mooring::Berth four_lines() {
-  mooring::Berth berth;
-  berth.name = "four lines";
-  berth.water_depth_m = 30.0;
-  for (double side : {-1.0, 1.0})
-    for (double end : {-1.0, 1.0}) {
-      mooring::MooringLine l;
-      l.name = "l";
-      l.fairlead_body_m = {end * 120.0, side * 10.0, 0.0};
-      l.bollard_earth_m = {end * 222.0, side * 10.0, 0.0};
-      l.unstretched_length_m = 100.0;
-      l.axial_stiffness_n = 6.2e7;
-      l.breaking_load_n = 5e6;
-      berth.lines.push_back(l);
-    }
-  return berth;
-}
-}  // namespace
 
 TEST(MooredGrid, LinearSystemInterpolatesExactlyInHsAndFeedsTheLimitSearch) {
   WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
   const auto db = hydro::read_wamit((workability::test::shared_data() / "hydro/wamit-tanker/tanker").string());
-  const mooring::Berth berth = four_lines();
+  const mooring::Berth berth = mooring::test::four_line_berth(5e6);
   mooring::MooredGridRequest r;
   r.headings_rad = {pi};
   r.tz_s = {6.0, 8.0};

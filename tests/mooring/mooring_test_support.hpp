@@ -1,6 +1,7 @@
 // What the mooring tests share: the database's coefficients between its frequencies, the zero
-// up-crossings of a simulated record, and the frequency domain's response variance on a set of
-// wave components (the reference the time domain is held to).
+// up-crossings of a simulated record, the frequency domain's response variance on a set of
+// wave components (the reference the time domain is held to), the tanker's four taut lines and
+// a Pierson-Moskowitz sea.
 #pragma once
 
 #include <algorithm>
@@ -9,8 +10,49 @@
 
 #include "hydro/hydro_db.hpp"
 #include "mooring/cummins.hpp"
+#include "mooring/io/berth_reader.hpp"
+#include "waves/spectrum.hpp"
 
 namespace workability::mooring::test {
+
+/// The WAMIT tanker held by two lines ahead and two astern, each 100 m long from fairleads at
+/// x = +-120 m, y = +-10 m to bollards at x = +-222 m, EA 6.2e7 N, 2 % pretension: surge
+/// stiffness about 4 EA / L0 = 2.5e6 N/m, a surge period of about 40 s. Per side, the line ahead
+/// first.
+inline std::vector<MooringLine> four_taut_lines(double breaking_load_n) {
+  std::vector<MooringLine> v;
+  for (double side : {-1.0, 1.0})
+    for (double end : {1.0, -1.0}) {
+      MooringLine l;
+      l.name = "l";
+      l.fairlead_body_m = {120.0 * end, 10.0 * side, 0.0};
+      l.bollard_earth_m = {222.0 * end, 10.0 * side, 0.0};
+      l.unstretched_length_m = 100.0;
+      l.axial_stiffness_n = 6.2e7;
+      l.breaking_load_n = breaking_load_n;
+      v.push_back(l);
+    }
+  return v;
+}
+
+/// The same lines as a berth in 30 m of water.
+inline Berth four_line_berth(double breaking_load_n) {
+  Berth b;
+  b.name = "four lines";
+  b.water_depth_m = 30.0;
+  b.lines = four_taut_lines(breaking_load_n);
+  return b;
+}
+
+/// A Pierson-Moskowitz spectrum of significant height hs [m] and peak period tp [s].
+inline waves::Spectrum pierson_moskowitz(double hs_m, double tp_s) {
+  waves::SpectrumParameters p;
+  p.shape = waves::SpectrumShape::pierson_moskowitz;
+  p.hs_m = hs_m;
+  p.period_s = tp_s;
+  p.period_kind = waves::PeriodKind::tp;
+  return waves::make_spectrum(p);
+}
 
 /// A(w) or B(w) linear between the database's frequencies, held at the ends.
 inline hydro::Matrix6 interpolate(const hydro::HydroDB& db, const std::vector<hydro::Matrix6>& m, double w) {

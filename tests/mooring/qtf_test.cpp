@@ -85,25 +85,10 @@ TEST(Qtf, NewmansQtfReproducesTheNewmanPath) {
   const mooring::Qtf qtf = mooring::read_qtf(write("newman.csv", text));
 
   mooring::CumminsModel m = mooring::cummins_model(db);
-  for (double side : {-1.0, 1.0})
-    for (double end : {-1.0, 1.0}) {
-      mooring::MooringLine l;
-      l.name = "l";
-      l.fairlead_body_m = {end * 120.0, side * 10.0, 0.0};
-      l.bollard_earth_m = {end * 222.0, side * 10.0, 0.0};
-      l.unstretched_length_m = 100.0;
-      l.axial_stiffness_n = 6.2e7;
-      l.breaking_load_n = 1e7;
-      m.lines.push_back(l);
-    }
+  m.lines = mooring::test::four_taut_lines(1e7);
   const double k = mooring::mooring_stiffness(m.lines, {})(0, 0);
   m.damping(0, 0) += 0.2 * std::sqrt(k * (db.mass(0, 0) + (*db.added_mass_zero)(0, 0)));
-  waves::SpectrumParameters p;
-  p.shape = waves::SpectrumShape::pierson_moskowitz;
-  p.hs_m = 3.0;
-  p.period_s = 9.0;
-  p.period_kind = waves::PeriodKind::tp;
-  const auto newman = mooring::wave_components(db, head, waves::make_spectrum(p), 0.25, 1.6, 300, 11u);
+  const auto newman = mooring::wave_components(db, head, mooring::test::pierson_moskowitz(3.0, 9.0), 0.25, 1.6, 300, 11u);
   mooring::WaveComponents with_qtf = newman;
   with_qtf.drift_per_amplitude_squared.clear();
   with_qtf.long_waves = mooring::qtf_slow_components(qtf, 0, newman.omega_rad_s, newman.amplitude_m, newman.phase_rad,
