@@ -94,7 +94,7 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
   // The grid scales what it holds with the sea state's Hs; free long waves at the berth do not
   // scale with it.
   if (berth.long_waves)
-    throw InputError(berth.name, "field long_waves",
+    throw InputError(berth.file.empty() ? berth.name : berth.file, "field long_waves",
                      "a grid of sea states scales the responses with Hs, and the berth's free long waves do not scale: "
                      "run them with `moored`, or leave [long_waves] out of the berth file for the grid");
   MooredResponseGrid g;

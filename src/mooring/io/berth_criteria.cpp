@@ -22,6 +22,12 @@ BerthCriteria berth_criteria(const operability::CriteriaSet& set) {
     if (s != waves::Statistic::significant && s != waves::Statistic::characteristic && s != waves::Statistic::rms)
       throw InputError(set.file, where + ".statistic",
                        fmt::format("criterion \"{}\": a berth judges a record by significant, characteristic or rms", c.name));
+    // The names berth-limits gives its own criteria and the set's row name the rows of
+    // limiting_hs.csv too.
+    for (const char* reserved : {"all", "surge_peak_to_peak", "sway_peak_to_peak", "line_utilisation", "fender_force"})
+      if (c.name == reserved)
+        throw InputError(set.file, where + ".name",
+                         fmt::format("criterion \"{}\": the name is berth-limits' own (it names rows of limiting_hs.csv)", c.name));
     MotionCriterion m;
     m.name = c.name;
     m.dof = static_cast<int>(c.dof);

@@ -57,6 +57,7 @@ Berth read_berth(const std::string& path) {
   root.check_keys({"name", "description", "water_depth_m", "line", "fender", "bound_long_waves", "long_waves"});
   Berth b;
   b.name = root.contains("name") ? root.string("name") : path;
+  b.file = path;
   b.water_depth_m = root.number("water_depth_m");
   if (!(b.water_depth_m > 0.0))
     throw InputError(path, "field water_depth_m", fmt::format("must be > 0 m, got {:g}", b.water_depth_m));

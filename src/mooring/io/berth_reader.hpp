@@ -19,6 +19,7 @@ inline constexpr std::size_t max_long_wave_components = 2000;
 
 struct Berth {
   std::string name;
+  std::string file;  ///< where it was read from (for messages); empty for a berth built in code
   double water_depth_m = 0.0;
   std::vector<MooringLine> lines;
   std::vector<Fender> fenders;
