@@ -82,7 +82,7 @@ workability_stage(plot DEPENDS core)
 workability_stage(climate DEPENDS core)
 workability_stage(jobs DEPENDS climate core)
 workability_stage(waves DEPENDS core)
-workability_stage(hydro DEPENDS core PRIVATE_LIBS netCDF::netcdf)
+workability_stage(hydro DEPENDS waves core PRIVATE_LIBS netCDF::netcdf)
 workability_stage(response DEPENDS hydro waves core
                   PRIVATE_LIBS NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
 # Dynamic positioning (docs/dp.md): loads, thrusters, NLopt thrust allocation, capability.

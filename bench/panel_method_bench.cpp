@@ -1,6 +1,8 @@
 // 3-D panel method (src/hydro/panel) on vessels/box-barge-100x20x5 at its own 2 m panels:
 // the study's frequency grid (48 frequencies, 0.15..2.5 rad/s) x 13 wave directions, the
-// whole database; and one frequency alone (influence matrices and the two LU solves).
+// whole database; and one frequency alone (influence matrices and the two LU solves). The
+// same in 10 m of water (5 m under the keel; finite_depth_green.hpp), whose Green function
+// costs more per panel pair.
 // Target (ours, no issue sets one): the study grid in under 60 s on this machine's 2 cores.
 #include <cmath>
 #include <numbers>
@@ -35,5 +37,19 @@ void BM_PanelMethodBoxBarge(benchmark::State& state) {
   state.counters["cores"] = std::thread::hardware_concurrency();
 }
 BENCHMARK(BM_PanelMethodBoxBarge)->Arg(1)->Arg(48)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+
+void BM_PanelMethodBoxBargeTenMetresOfWater(benchmark::State& state) {
+  const VesselModel v = read_vessel(std::string(WORKABILITY_SOURCE_DIR) + "/vessels/box-barge-100x20x5");
+  PanelMethodOptions o = options(static_cast<int>(state.range(0)));
+  o.panel_size_m = v.hydrodynamics.panel_size_m;
+  o.water_depth_m = 10.0;
+  for (auto _ : state) {
+    HydroDB db = panel_method_database(v, o);
+    benchmark::DoNotOptimize(db.excitation.data());
+  }
+  state.counters["frequencies"] = static_cast<double>(o.omega_rad_s.size());
+  state.counters["cores"] = std::thread::hardware_concurrency();
+}
+BENCHMARK(BM_PanelMethodBoxBargeTenMetresOfWater)->Arg(1)->Arg(48)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -5,7 +5,9 @@
 //                  or on --headings (interpolated linearly, never extrapolated).
 // With --wamit the mass, external damping and stiffness come from PREFIX.frc; with
 // --capytaine from the dataset's inertia_matrix and hydrostatic_stiffness.
-// A third source, --vessel DIR: strip theory from the hull sections (roll devices linearised as in a study).
+// A third source, --vessel DIR: strip theory or the panel method from the hull sections (roll
+// devices linearised as in a study); with the panel method, --water-depth M puts a flat sea
+// floor M metres down.
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -32,6 +34,7 @@ struct RaosOptions {
   std::string capytaine;  ///< .nc file
   std::string vessel;     ///< vessel folder (strip theory or the panel method)
   std::string hydrodynamics;  ///< with --vessel: overrides the folder's [hydrodynamics] method
+  double water_depth_m = 0.0;  ///< with --vessel and the panel method: the sea floor's depth; 0: deep water
   bool write_wamit = false;  ///< also write the database in WAMIT format (OUT/<name>.1 .3 .hst .frc .pot)
   std::string headings;   ///< "0,45,90" in degrees; empty: the database's own
   std::string out;
@@ -66,6 +69,12 @@ void run_raos(const RaosOptions& o, const workability::Progress& progress) {
     if (!o.hydrodynamics.empty()) {
       spec.hydrodynamics = hydro::parse_hydrodynamic_method(o.hydrodynamics, "--hydrodynamics", "");
     }
+    if (o.water_depth_m != 0.0) {
+      if (!(o.water_depth_m > 0.0) || !std::isfinite(o.water_depth_m))
+        throw InputError("--water-depth", "", fmt::format("{} m: must be a positive depth", o.water_depth_m));
+      spec.water_depth_m = o.water_depth_m;
+      spec.water_depth_source = "--water-depth";
+    }
     progress.say("raos: hydrodynamics from the hull sections ...");
     const auto responses = study::vessel_responses(spec, headings, false);
     for (const auto& n : responses.notes) out.note(n);
@@ -99,6 +108,7 @@ const bool registered = workability::cli::register_command(
       auto* capytaine = sub.add_option("--capytaine", o->capytaine, "Capytaine NetCDF dataset (.nc)");
       auto* vessel = sub.add_option("--vessel", o->vessel, "Vessel folder: hydrodynamics from its hull sections, by its [hydrodynamics] method (docs/formats/vessel.md)");
       sub.add_option("--hydrodynamics", o->hydrodynamics, "With --vessel: strip-theory or panel-method, instead of the folder's method")->needs(vessel);
+      sub.add_option("--water-depth", o->water_depth_m, "With --vessel and the panel method: the flat sea floor's depth in m (default: deep water)")->needs(vessel);
       wamit->excludes(capytaine);
       wamit->excludes(vessel);
       capytaine->excludes(wamit);

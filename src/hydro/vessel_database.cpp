@@ -1,5 +1,7 @@
 #include "hydro/vessel_database.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -30,8 +32,14 @@ HydroDB vessel_database(const VesselModel& vessel, const DatabaseRequest& reques
     o.threads = request.threads;
     o.panel_size_m = vessel.hydrodynamics.panel_size_m;
     o.mean_drift = request.panel_mean_drift;
+    o.water_depth_m = request.water_depth_m;
     return panel_method_database(vessel, o);
   }
+  if (std::isfinite(request.water_depth_m))
+    throw InputError(request.depth_source, "",
+                     fmt::format("{:g} m of water needs the panel method: strip theory's sections are deep-water "
+                                 "sections (set [hydrodynamics] method = \"panel-method\" for {})",
+                                 request.water_depth_m, vessel.name));
   StripTheoryOptions o;
   o.omega_rad_s = request.omega_rad_s;
   o.heading_rad = request.heading_rad;

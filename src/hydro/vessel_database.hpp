@@ -4,6 +4,7 @@
 // Both give the same mass and hydrostatics (from the sections); only A, B and F differ.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,11 @@ struct DatabaseRequest {
   /// The panel method's far-field mean drift (docs/panel_method.md, "Mean wave drift"); strip
   /// theory gives none.
   bool panel_mean_drift = false;
+  /// The sea floor's depth [m]; infinity: deep water. Only the panel method solves in finite
+  /// depth (strip theory's sections are deep-water sections): a finite depth with strip
+  /// theory is an InputError naming `depth_source`.
+  double water_depth_m = std::numeric_limits<double>::infinity();
+  std::string depth_source = "water depth";
 };
 
 /// The database; provenance.origin says which method made it.

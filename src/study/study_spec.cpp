@@ -138,7 +138,7 @@ StudySpec read_study(const std::string& path) {
   }
   for (const auto& v : t.tables("vessel")) {
     v.check_keys({"name", "folder", "raos", "wamit", "capytaine", "points_from", "hydrodynamics", "heading_policy",
-                  "vessel_heading_deg", "cost", "dp_power_case", "berth"});
+                  "vessel_heading_deg", "cost", "dp_power_case", "berth", "water_depth_m"});
     VesselSpec vs;
     vs.heading_policy = study_policy;
     vs.vessel_heading_deg_true = study_vessel_heading;
@@ -160,6 +160,16 @@ StudySpec read_study(const std::string& path) {
         throw InputError(path, "field " + v.field("hydrodynamics"), "only a vessel folder has hydrodynamics to choose");
       vs.hydrodynamics = hydro::parse_hydrodynamic_method(*h, path, "field " + v.field("hydrodynamics"));
     }
+    if (v.contains("water_depth_m")) {
+      if (vs.source != VesselSource::vessel_folder)
+        throw InputError(path, "field " + v.field("water_depth_m"), "only a vessel folder's hydrodynamics are solved here; a "
+                                                                   "database brings its own depth");
+      const double d = v.number("water_depth_m");
+      if (!(d > 0.0) || !std::isfinite(d))
+        throw InputError(path, "field " + v.field("water_depth_m"), fmt::format("{} m: must be a positive depth", d));
+      vs.water_depth_m = d;
+      vs.water_depth_source = path + ": field " + v.field("water_depth_m");
+    }
     if (auto pc = v.optional_string("dp_power_case")) {
       if (vs.source != VesselSource::vessel_folder)
         throw InputError(path, "field " + v.field("dp_power_case"), "only a vessel folder has thrusters");
@@ -175,6 +185,8 @@ StudySpec read_study(const std::string& path) {
       if (vs.hydrodynamics)
         throw InputError(path, "field " + v.field("hydrodynamics"),
                          "a berthed vessel takes its folder's own [hydrodynamics] method (the berth's runs read the folder)");
+      if (vs.water_depth_m)
+        throw InputError(path, "field " + v.field("water_depth_m"), "a berthed vessel lies in its berth's water depth");
       if (s.limits.shape != waves::SpectrumShape::pierson_moskowitz)
         throw InputError(path, "field " + v.field("berth"),
                          "the berth's time-domain grid is of Pierson-Moskowitz seas: [spectrum] must be shape = "

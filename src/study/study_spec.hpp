@@ -34,6 +34,11 @@ struct VesselSpec {
   std::string points_from;   ///< optional vessel folder giving named points for RAO/WAMIT sources
   /// Vessel folders: overrides the folder's [hydrodynamics] method (study key `hydrodynamics`).
   std::optional<hydro::HydrodynamicMethod> hydrodynamics;
+  /// Vessel folders solved by the panel method: the site's water depth [m] (study key
+  /// water_depth_m; docs/panel_method.md, "Finite water depth"); empty: deep water.
+  std::optional<double> water_depth_m;
+  /// Where the depth came from, for messages ("--water-depth", or the study file and field).
+  std::string water_depth_source;
   /// How the heading is chosen during the job (study key heading_policy, or the vessel's own).
   operability::HeadingPolicy heading_policy = operability::HeadingPolicy::fixed;
   /// For the geographic policy: the vessel's heading over ground [deg true, clockwise from north].

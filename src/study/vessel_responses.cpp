@@ -85,6 +85,10 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
   request.omega_rad_s = study_frequencies();
   request.heading_rad = headings_for(heading_rad, for_spreading);
   request.method = spec.hydrodynamics;
+  if (spec.water_depth_m) {
+    request.water_depth_m = *spec.water_depth_m;
+    request.depth_source = spec.water_depth_source.empty() ? spec.name + ": water_depth_m" : spec.water_depth_source;
+  }
   auto db = std::make_shared<const hydro::HydroDB>(hydro::vessel_database(vessel, request));
   const bool panel = db->provenance.origin == hydro::DatabaseOrigin::panel_method;
   out.notes.push_back(fmt::format("{}: {} on {} frequencies {:.2f}..{:.2f} rad/s and {} headings{}", spec.name,

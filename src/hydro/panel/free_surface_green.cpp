@@ -134,7 +134,13 @@ const SmoothTable& coarse_table() {
   static const SmoothTable t(0.1, 40.0, -16.0);
   return t;
 }
-// J0 and J1 on [0, 40] at step 0.01, cubic Lagrange (error below 1e-10): std::cyl_bessel_j
+// Deep points, Z down to -64 (the finite-depth Green function's images below the sea floor
+// reach -4 k0 h); F is smooth there. Built on first use only.
+const SmoothTable& deep_table() {
+  static const SmoothTable t(0.2, 40.0, -64.0);
+  return t;
+}
+// J0 and J1 on [0, 130] at step 0.01, cubic Lagrange (error below 1e-10): std::cyl_bessel_j
 // costs about 0.25 us a call, more than the rest of the Green function.
 class BesselTable {
  public:
@@ -161,7 +167,7 @@ class BesselTable {
 
  private:
   static constexpr double h_ = 0.01;
-  static constexpr int n_ = 4001;
+  static constexpr int n_ = 13001;
   std::vector<double> j0_, j1_;
 };
 const BesselTable& bessel_table() {
@@ -179,8 +185,14 @@ WaveIntegral wave_integral_tabulated(double x, double z) {
     const auto [p, q] = coarse_table().at(x, z);
     return from_smooth_parts(x, z, p, q);
   }
+  if (x <= 40.0 && z >= -64.0) {
+    const auto [p, q] = deep_table().at(x, z);
+    return from_smooth_parts(x, z, p, q);
+  }
   return wave_integral(x, z);
 }
+
+std::pair<double, double> bessel_j0_j1(double x) { return bessel_table().at(x); }
 
 WaveIntegral wave_integral(double x, double z) {
   const auto [p, q] = smooth_parts(x, z);

@@ -21,13 +21,14 @@
 // oscillating sin, cos parts get more points as X grows.
 //
 // Speed: the smooth remainders P = F + ln((|Z| + rho) / 2) and Q = dF/dX + X / (rho (rho + |Z|))
-// are tabulated once per process (two uniform grids: step 0.02 on X <= 4, Z >= -4; step 0.1
-// on X <= 40, Z >= -16) and interpolated by bicubic Lagrange polynomials; outside the grids
+// are tabulated once per process (uniform grids: step 0.02 on X <= 4, Z >= -4; step 0.1
+// on X <= 40, Z >= -16; step 0.2 on X <= 40, Z >= -64, built on first use) and interpolated by bicubic Lagrange polynomials; outside the grids
 // wave_green falls back to the quadrature. tests/hydro/panel_method_test.cpp bounds the
 // interpolation error.
 #pragma once
 
 #include <complex>
+#include <utility>
 
 namespace workability::hydro::panel {
 
@@ -40,6 +41,10 @@ struct WaveIntegral {
 [[nodiscard]] WaveIntegral wave_integral(double x, double z);
 /// The same from the tables (the quadrature outside them).
 [[nodiscard]] WaveIntegral wave_integral_tabulated(double x, double z);
+
+/// J0(x) and J1(x), x >= 0, from a table on [0, 130] (cubic, error below 1e-10; beyond, the
+/// standard library's).
+[[nodiscard]] std::pair<double, double> bessel_j0_j1(double x);
 
 /// The wave part W of G and its derivatives with respect to the field point's horizontal
 /// distance R from the source and its height z [1/m, 1/m^2].

@@ -10,6 +10,7 @@
 
 #include "core/parallel.hpp"
 #include "core/error.hpp"
+#include "hydro/panel/finite_depth_green.hpp"
 #include "hydro/panel/free_surface_green.hpp"
 #include "hydro/panel/gauss_legendre.hpp"
 #include "hydro/strip/strip_theory.hpp"
@@ -74,20 +75,30 @@ std::vector<QuadraturePoint> gauss_points(const FlatPanel& p, int order) {
 }
 
 // The frequency-independent Rankine influence of panel j on field point i, for both
-// symmetry classes: potential S and normal derivative D (1/r and its image 1/r1 in z = 0).
+// symmetry classes: potential S and normal derivative D (1/r and its image 1/r1 in z = 0;
+// in water of finite depth h also 1/r2, the image below the sea floor, in z = -2h - zeta).
 struct RankineMatrices {
   std::array<MatrixXd, 2> s, d;
 };
-RankineMatrices rankine_matrices(const std::vector<FlatPanel>& panels) {
+FlatPanel floor_image(const FlatPanel& p, double depth) {
+  FlatPanel q = mirrored(p, 2);
+  for (auto& v : q.vertex) v.z() -= 2.0 * depth;
+  q.centroid.z() -= 2.0 * depth;
+  return q;
+}
+RankineMatrices rankine_matrices(const std::vector<FlatPanel>& panels, double depth) {
+  const bool floor = std::isfinite(depth);
   const auto n = static_cast<Eigen::Index>(panels.size());
   RankineMatrices m;
   for (int c = 0; c < 2; ++c) {
     m.s[c].resize(n, n);
     m.d[c].resize(n, n);
   }
-  std::vector<FlatPanel> images;
+  std::vector<FlatPanel> images, floor_images;
   images.reserve(panels.size());
   for (const auto& p : panels) images.push_back(mirrored(p, 2));
+  if (floor)
+    for (const auto& p : panels) floor_images.push_back(floor_image(p, depth));
   for (Eigen::Index i = 0; i < n; ++i) {
     const Vector3d& x = panels[static_cast<std::size_t>(i)].centroid;
     const Vector3d xm = mirror_y(x);
@@ -95,8 +106,17 @@ RankineMatrices rankine_matrices(const std::vector<FlatPanel>& panels) {
     for (Eigen::Index j = 0; j < n; ++j) {
       const auto& pj = panels[static_cast<std::size_t>(j)];
       const auto& ij = images[static_cast<std::size_t>(j)];
-      const RankineIntegral a = rankine_integral(pj, x), b = rankine_integral(ij, x);
-      const RankineIntegral am = rankine_integral(pj, xm), bm = rankine_integral(ij, xm);
+      const RankineIntegral a = rankine_integral(pj, x);
+      const RankineIntegral am = rankine_integral(pj, xm);
+      RankineIntegral b = rankine_integral(ij, x), bm = rankine_integral(ij, xm);
+      if (floor) {
+        const auto& fj = floor_images[static_cast<std::size_t>(j)];
+        const RankineIntegral c = rankine_integral(fj, x), cm = rankine_integral(fj, xm);
+        b.value += c.value;
+        b.gradient += c.gradient;
+        bm.value += cm.value;
+        bm.gradient += cm.gradient;
+      }
       const double v = a.value + b.value, vm = am.value + bm.value;
       // Self term: the limit from the fluid side of the panel's own normal derivative.
       const double dn = (i == j ? -2.0 * pi : ni.dot(a.gradient)) + ni.dot(b.gradient);
@@ -114,23 +134,44 @@ RankineMatrices rankine_matrices(const std::vector<FlatPanel>& panels) {
 // Gauss points near its image (2x2 for a hull panel; 4x4 for a lid panel, on z = 0 and its
 // own image, whose log and 1/r1 singularities a hull panel at the waterline sees from half a
 // panel away).
+// `source_dz` is the derivative with respect to the source's height, which the reverse order
+// (field point and source swapped) needs as its d/dz: equal to d/dz in deep water, where W
+// depends on z + zeta only, but not in finite depth.
 struct WaveInfluence {
   cd value;
   Eigen::Vector3cd gradient;
+  cd source_dz = 0.0;
+};
+// The water: deep (no finite-depth constants) or finite depth at this frequency.
+struct Water {
+  double nu = 0.0;                               // w^2 / g [1/m]
+  const FiniteDepthWaves* finite = nullptr;      // null: deep water
 };
 WaveInfluence wave_influence(const FlatPanel& pj, const std::vector<QuadraturePoint>& gauss, const Vector3d& x,
-                             double k) {
+                             const Water& water) {
   WaveInfluence out{0.0, Eigen::Vector3cd::Zero()};
   auto add = [&](const Vector3d& q, double w) {
     const double dx = x.x() - q.x(), dy = x.y() - q.y();
     const double r = std::hypot(dx, dy);
-    const WaveGreen g = wave_green(r, x.z() + q.z(), k);
-    out.value += w * g.value;
-    if (r > 0.0) {
-      out.gradient.x() += w * g.d_dr * (dx / r);
-      out.gradient.y() += w * g.d_dr * (dy / r);
+    cd d_dr, d_dz, d_dzeta;
+    if (water.finite) {
+      const FiniteDepthGreen g = water.finite->wave_part(r, x.z(), q.z());
+      out.value += w * g.value;
+      d_dr = g.d_dr;
+      d_dz = g.d_dz;
+      d_dzeta = g.d_dzeta;
+    } else {
+      const WaveGreen g = wave_green(r, x.z() + q.z(), water.nu);
+      out.value += w * g.value;
+      d_dr = g.d_dr;
+      d_dz = d_dzeta = g.d_dz;
     }
-    out.gradient.z() += w * g.d_dz;
+    if (r > 0.0) {
+      out.gradient.x() += w * d_dr * (dx / r);
+      out.gradient.y() += w * d_dr * (dy / r);
+    }
+    out.gradient.z() += w * d_dz;
+    out.source_dz += w * d_dzeta;
   };
   const Vector3d image(pj.centroid.x(), pj.centroid.y(), -pj.centroid.z());
   if ((x - image).norm() < 2.5 * pj.diameter_m) {
@@ -158,14 +199,16 @@ struct Discretisation {
   std::vector<std::vector<QuadraturePoint>> gauss;
   RankineMatrices rankine;
   std::vector<Vector6> normals;  // of the hull panels
+  double depth_m = std::numeric_limits<double>::infinity();  // infinity: deep water
 };
 
-Discretisation discretise(const std::vector<FlatPanel>& hull, const std::vector<FlatPanel>& lid) {
+Discretisation discretise(const std::vector<FlatPanel>& hull, const std::vector<FlatPanel>& lid, double depth) {
   Discretisation d;
   d.panels = hull;
   d.panels.insert(d.panels.end(), lid.begin(), lid.end());
   d.hull_count = hull.size();
-  d.rankine = rankine_matrices(d.panels);
+  d.depth_m = depth;
+  d.rankine = rankine_matrices(d.panels, depth);
   for (std::size_t j = 0; j < d.panels.size(); ++j) {
     d.gauss.push_back(gauss_points(d.panels[j], j < hull.size() ? 2 : lid_gauss_order));
     if (j < hull.size()) d.normals.push_back(generalised_normal(d.panels[j]));
@@ -181,9 +224,14 @@ FrequencyResult solve_frequency(const Discretisation& disc, double omega, const 
   const auto& gauss = disc.gauss;
   const RankineMatrices& rankine = disc.rankine;
   const std::vector<Vector6>& normals = disc.normals;
-  const double k = omega * omega / g;
+  const double k = omega * omega / g;  // nu, the free-surface condition's constant
   const auto n = static_cast<Eigen::Index>(panels.size());
   const auto nh = static_cast<Eigen::Index>(hull_count);
+  const double depth = disc.depth_m;
+  std::optional<FiniteDepthWaves> finite;
+  if (std::isfinite(depth)) finite.emplace(k, depth);
+  const Water water{k, finite ? &*finite : nullptr};
+  const double k0 = finite ? finite->wave_number() : k;  // the incident wave's wave number
   std::array<MatrixXcd, 2> s, d;
   for (int c = 0; c < 2; ++c) {
     s[c] = rankine.s[c].cast<cd>();
@@ -200,18 +248,19 @@ FrequencyResult solve_frequency(const Discretisation& disc, double omega, const 
     d[0](i, j) += dn + dnm;
     d[1](i, j) += dn - dnm;
   };
-  // W depends on the horizontal distance and z + zeta only, so for two panels that are far
-  // from each other's images (one-point rule both ways) one evaluation serves both orders:
-  // the value and d/dz are the same, the horizontal gradient changes sign (direct term) or
-  // only its x part does (mirrored term, whose horizontal offset is (x_i - x_j, -(y_i + y_j))).
+  // W depends on the horizontal distance and the two heights, symmetrically (G(x; q) =
+  // G(q; x)), so for two panels that are far from each other's images (one-point rule both
+  // ways) one evaluation serves both orders: the value is the same, d/dz of the reverse order
+  // is d/dzeta, the horizontal gradient changes sign (direct term) or only its x part does
+  // (mirrored term, whose horizontal offset is (x_i - x_j, -(y_i + y_j))).
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto ii = static_cast<std::size_t>(i);
     const Vector3d& x = panels[ii].centroid;
     const Vector3d xm = mirror_y(x);
     for (Eigen::Index j = i; j < n; ++j) {
       const auto jj = static_cast<std::size_t>(j);
-      const WaveInfluence w = wave_influence(panels[jj], gauss[jj], x, k);
-      const WaveInfluence wm = wave_influence(panels[jj], gauss[jj], xm, k);
+      const WaveInfluence w = wave_influence(panels[jj], gauss[jj], x, water);
+      const WaveInfluence wm = wave_influence(panels[jj], gauss[jj], xm, water);
       add(i, j, w, wm);
       if (j == i) continue;
       const Vector3d& xj = panels[jj].centroid;
@@ -224,16 +273,27 @@ FrequencyResult solve_frequency(const Discretisation& disc, double omega, const 
         WaveInfluence wmt{wm.value * area_ratio, wm.gradient * area_ratio};
         wt.gradient.x() = -wt.gradient.x();
         wt.gradient.y() = -wt.gradient.y();
+        wt.gradient.z() = w.source_dz * area_ratio;
         wmt.gradient.x() = -wmt.gradient.x();
+        wmt.gradient.z() = wm.source_dz * area_ratio;
         add(j, i, wt, wmt);
       } else {
-        add(j, i, wave_influence(panels[ii], gauss[ii], xj, k), wave_influence(panels[ii], gauss[ii], mirror_y(xj), k));
+        add(j, i, wave_influence(panels[ii], gauss[ii], xj, water),
+            wave_influence(panels[ii], gauss[ii], mirror_y(xj), water));
       }
     }
   }
 
   const std::size_t nb = headings.size();
-  // Incident potential and its normal derivative at each hull centroid and its mirror point.
+  // Incident potential and its normal derivative at each hull centroid and its mirror point:
+  // phi_0 = (i g / w) Z(z) e^{-i k0 (x cos b + y sin b)}, Z = cosh k0(z + h) / cosh k0 h, written
+  // as (e^{k0 z} + e^{-k0 (z + 2h)}) / (1 + e^{-2 k0 h}) so that it cannot overflow (e^{k0 z} in
+  // deep water).
+  auto profile = [&](double z) -> std::pair<double, double> {  // Z and dZ/dz
+    if (!finite) return {std::exp(k * z), k * std::exp(k * z)};
+    const double up = std::exp(k0 * z), down = std::exp(-k0 * (z + 2.0 * depth)), norm = 1.0 + std::exp(-2.0 * k0 * depth);
+    return {(up + down) / norm, k0 * (up - down) / norm};
+  };
   MatrixXcd phi0(nh, static_cast<Eigen::Index>(nb)), phi0m(nh, static_cast<Eigen::Index>(nb));
   MatrixXcd dphi0(nh, static_cast<Eigen::Index>(nb)), dphi0m(nh, static_cast<Eigen::Index>(nb));
   for (Eigen::Index i = 0; i < nh; ++i) {
@@ -243,8 +303,10 @@ FrequencyResult solve_frequency(const Discretisation& disc, double omega, const 
       for (const bool m : {false, true}) {
         const Vector3d x = m ? mirror_y(p.centroid) : p.centroid;
         const Vector3d nn = m ? mirror_y(p.normal) : p.normal;
-        const cd phi = (1.0i * g / omega) * std::exp(cd(k * x.z(), -k * (x.x() * cb + x.y() * sb)));
-        const cd dphi = phi * (-1.0i * k * cb * nn.x() - 1.0i * k * sb * nn.y() + k * nn.z());
+        const auto [zp, dzp] = profile(x.z());
+        const cd plane = (1.0i * g / omega) * std::exp(cd(0.0, -k0 * (x.x() * cb + x.y() * sb)));
+        const cd phi = plane * zp;
+        const cd dphi = plane * (zp * (-1.0i * k0 * cb * nn.x() - 1.0i * k0 * sb * nn.y()) + dzp * nn.z());
         (m ? phi0m : phi0)(i, static_cast<Eigen::Index>(ib)) = phi;
         (m ? dphi0m : dphi0)(i, static_cast<Eigen::Index>(ib)) = dphi;
       }
@@ -421,6 +483,7 @@ HydroDB database_of(const PanelMethodOptions& options, const std::vector<Frequen
   }
   db.rho_kg_m3 = options.rho_kg_m3;
   db.g_m_s2 = options.g_m_s2;
+  db.depth_m = options.water_depth_m;
   db.provenance.origin = DatabaseOrigin::panel_method;
   return db;
 }
@@ -444,6 +507,9 @@ std::vector<std::string> validate(const PanelMethodOptions& o) {
     e.push_back(fmt::format("waterline_refinement = {}: must be in 0..20", o.waterline_refinement));
   if (o.lid_waterline_refinement < 0 || o.lid_waterline_refinement > 20)
     e.push_back(fmt::format("lid_waterline_refinement = {}: must be in 0..20", o.lid_waterline_refinement));
+  if (!(o.water_depth_m > 0.0)) e.push_back(fmt::format("water_depth_m = {}: must be > 0 (infinity: deep water)", o.water_depth_m));
+  if (std::isfinite(o.water_depth_m) && o.mean_drift)
+    e.push_back("mean_drift: the far-field momentum balance is written for deep water; it is not available in finite depth");
   return e;
 }
 
@@ -463,6 +529,29 @@ void require_solvable_mesh(double panels, const PanelMethodOptions& options, con
                                "(it would need about {:.0f} GiB); use a coarser panel size",
                                options.panel_size_m, panels, max_panels_per_half,
                                panel_solver_bytes(static_cast<std::size_t>(std::min(panels, 1e9)), threads) / (1024.0 * 1024.0 * 1024.0)));
+}
+
+// The sea floor must lie below every panel; a body may stand on it (a bottom-mounted column:
+// the floor closes it, so no panel lies on the floor itself).
+void require_water_below(const std::vector<FlatPanel>& panels, double depth, const std::string& where) {
+  if (!std::isfinite(depth)) return;
+  const double tolerance = 1e-9 * depth;
+  for (const auto& p : panels) {
+    for (int a = 0; a < p.vertex_count; ++a)
+      if (p.vertex[static_cast<std::size_t>(a)].z() < -depth - tolerance)
+        throw InputError(where, "water depth",
+                         fmt::format("{:g} m is less than the body's draught ({:g} m at a panel vertex)", depth,
+                                     -p.vertex[static_cast<std::size_t>(a)].z()));
+    if (p.centroid.z() < -depth + tolerance)
+      throw InputError(where, "water depth",
+                       fmt::format("a panel lies on the sea floor at {:g} m: leave it out (the floor closes a body "
+                                   "that stands on it) or give a deeper floor",
+                                   depth));
+  }
+}
+
+std::string water_text(double depth) {
+  return std::isfinite(depth) ? fmt::format("water {:g} m deep", depth) : std::string("deep water");
 }
 }  // namespace
 
@@ -513,7 +602,8 @@ HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOption
   // (The plain one is not built when the lid serves every frequency and no A44 is needed.)
   const bool any_plain = std::find(with_lid.begin(), with_lid.end(), false) != with_lid.end();
   std::optional<Discretisation> plain;
-  if (any_plain || vessel.loading.kxx_in_water_m) plain = discretise(mesh.panels, {});
+  require_water_below(mesh.panels, options.water_depth_m, where + "/vessel.toml");
+  if (any_plain || vessel.loading.kxx_in_water_m) plain = discretise(mesh.panels, {}, options.water_depth_m);
   // A roll radius of gyration "in water" includes A44 at the natural roll frequency; strip
   // theory's A44 gave the dry k_xx above, so take the panel method's own instead (one solve at
   // that frequency; the frequency depends on C44 and k_xx in water only).
@@ -537,7 +627,7 @@ HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOption
     lid_count = lid.size();
     require_solvable_mesh(static_cast<double>(graded.panels.size() + lid.size()), options, where);
     lid_hull_count = graded.panels.size();
-    lidded = discretise(graded.panels, lid);
+    lidded = discretise(graded.panels, lid, options.water_depth_m);
   }
 
   std::vector<FrequencyResult> results(nw);
@@ -557,10 +647,10 @@ HydroDB panel_method_database(const VesselModel& vessel, const PanelMethodOption
   db.displaced_volume_m3 = mp.mass_kg / options.rho_kg_m3;
   db.provenance.source = "panel method: " + where;
   db.provenance.notes = fmt::format(
-      "3-D panel method (constant sources, deep water, zero speed) on {} panels per half hull of about {:g} m; "
+      "3-D panel method (constant sources, {}, zero speed) on {} panels per half hull of about {:g} m; "
       "mesh volume {:.1f} m^3 (sections {:.1f} m^3); first irregular frequency about {:.3f} rad/s ({}); mass and "
       "hydrostatics from the sections{}{}",
-      mesh.panels.size(), options.panel_size_m, enclosed_volume(mesh), db.displaced_volume_m3, w_irr,
+      water_text(options.water_depth_m), mesh.panels.size(), options.panel_size_m, enclosed_volume(mesh), db.displaced_volume_m3, w_irr,
       any_lid ? fmt::format("from {:.3f} rad/s up a lid of {} panels per half, with the hull graded towards the "
                             "waterline ({} levels, {} panels per half)",
                             options.irregular_frequencies == IF::lid_everywhere ? options.omega_rad_s.front() : limit,
@@ -600,7 +690,10 @@ HydroDB panel_method_database(const PanelBody& body, const PanelMethodOptions& o
                      fmt::format("{:.3f} rad/s is at or above 0.95 x the first irregular frequency {:.3f} rad/s of the "
                                  "mesh (a mesh without sections gets no lid)",
                                  options.omega_rad_s.back(), w_irr));
-  const Discretisation disc = discretise(body.port_half, {});
+  require_water_below(body.port_half, options.water_depth_m, body.name);
+  if (check && std::isfinite(options.water_depth_m))
+    throw InputError(body.name, "far-field check", "written for deep water; not available in finite depth");
+  const Discretisation disc = discretise(body.port_half, {}, options.water_depth_m);
   const std::size_t nw = options.omega_rad_s.size();
   std::vector<FrequencyResult> results(nw);
   std::vector<std::vector<DriftAtHeading>> drift(nw);
@@ -626,9 +719,9 @@ HydroDB panel_method_database(const PanelBody& body, const PanelMethodOptions& o
   db.displaced_volume_m3 = enclosed_volume(HullMesh{body.port_half, 0.0, 0.0});
   db.provenance.source = "panel method: " + body.name;
   db.provenance.notes = fmt::format(
-      "3-D panel method (constant sources, deep water, zero speed) on the {} panels per half of {}; first irregular "
+      "3-D panel method (constant sources, {}, zero speed) on the {} panels per half of {}; first irregular "
       "frequency about {:.3f} rad/s; mass, hydrostatics and external damping as given{}",
-      body.port_half.size(), body.name, w_irr,
+      water_text(options.water_depth_m), body.port_half.size(), body.name, w_irr,
       options.mean_drift ? "; mean drift in surge and sway by the far-field momentum balance" : "");
   return db;
 }

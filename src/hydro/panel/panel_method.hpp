@@ -1,4 +1,5 @@
-// A three-dimensional panel method, zero speed, deep water: VesselModel -> HydroDB, from the
+// A three-dimensional panel method, zero speed, deep water or a flat sea floor at finite
+// depth: VesselModel -> HydroDB, from the
 // same hull sections as strip theory (hull_mesh.hpp). For design-stage hulls that strip
 // theory describes badly (short, blunt bodies: barges, pontoons; L/B below about 6).
 //
@@ -6,9 +7,10 @@
 //    centre plane by symmetry (symmetric problem: surge, heave, pitch; antisymmetric: sway,
 //    roll, yaw), collocation at the panel centroids (Hess & Smith 1964). The body condition
 //    d phi / dn = V_n gives -2 pi sigma_i + sum_j sigma_j dG_ij/dn_i = V_n,i.
-//  - Green function free_surface_green.hpp: the Rankine parts 1/r and 1/r1 integrated
-//    exactly over each panel (flat_panel.hpp), the wave part by one point per panel, or 2x2
-//    Gauss points when the field point is near the panel's image above the surface.
+//  - Green function free_surface_green.hpp (deep water) or finite_depth_green.hpp (a flat sea
+//    floor): the Rankine parts 1/r, 1/r1 (and the floor image 1/r2) integrated exactly over
+//    each panel (flat_panel.hpp), the wave part by one point per panel, or 2x2 Gauss points
+//    when the field point is near the panel's image above the surface.
 //  - Radiation: -rho w^2 int psi_j n_i dS = w^2 A_ij - i w B_ij (d psi_j / dn = n_j).
 //  - Excitation: Froude-Krylov plus the diffraction potential (d phi_D / dn = -d phi_0 / dn),
 //    F_i = i w rho int (phi_0 + phi_D) n_i dS, phi_0 = (i g / w) e^{kz - i k (x cos b + y sin b)}.
@@ -47,6 +49,7 @@
 #pragma once
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -89,6 +92,10 @@ struct PanelMethodOptions {
   /// The same grading for the mesh used with the lid (above the limit): there it is needed,
   /// since the lid's corner singularity at the waterline is what uniform panels miss.
   int lid_waterline_refinement = 6;
+  /// The sea floor's depth [m], flat; infinity: deep water. In finite depth the Green function
+  /// is free surface plus sea floor (finite_depth_green.hpp; docs/panel_method.md, "Finite
+  /// water depth") and the incident wave has the finite-depth wave number and profile.
+  double water_depth_m = std::numeric_limits<double>::infinity();
   /// Mean drift in surge and sway by the far-field momentum balance (Maruo; docs/panel_method.md,
   /// "Mean wave drift"), from the motions of the body's own equations (no viscous damping on
   /// the vessel path). The other four components are NaN: not computed.

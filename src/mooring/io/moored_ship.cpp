@@ -40,13 +40,22 @@ MooredShip moored_ship(const std::string& wamit, const std::string& folder, cons
   hydro::DatabaseRequest r;
   for (double w = step; w < 3.0 + 1e-9; w += step) r.omega_rad_s.push_back(w);
   r.heading_rad = headings_rad;
-  r.panel_mean_drift = panel;
+  // The panel method solves in the berth's depth (docs/panel_method.md, "Finite water depth");
+  // its far-field drift is written for deep water only, so the second order is then the
+  // bound long waves alone. Strip theory is deep water.
+  if (panel) {
+    r.water_depth_m = berth.water_depth_m;
+    r.depth_source = berth_file;
+  }
   progress.say(fmt::format("{} hydrodynamics of {} ...", hydro::to_string(v.hydrodynamics.method), v.name));
   s.db = hydro::vessel_database(v, r);
   s.source = fmt::format("vessel {} ({}; {:g} to 3.0 rad/s every {:g} rad/s; {})", v.name, hydro::to_string(v.hydrodynamics.method),
                          step, step,
-                         panel ? "mean drift in surge and sway by the panel method's far field, with potential-flow motions"
-                               : "strip theory gives no mean drift: the second order is the bound long waves alone");
+                         panel ? fmt::format("in the berth's {:g} m of water; no mean drift (the panel method's far-field "
+                                             "drift is deep water only): the second order is the bound long waves alone",
+                                             berth.water_depth_m)
+                               : "deep-water strip theory, which gives no mean drift: the second order is the bound long "
+                                 "waves alone");
   return s;
 }
 
