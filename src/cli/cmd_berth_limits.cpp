@@ -1,6 +1,7 @@
 // workability berth-limits (--wamit PREFIX | --vessel DIR) --berth FILE --tz LIST --heading-deg LIST
 //                          [--max-surge-p2p-m M] [--max-sway-p2p-m M] [--max-line-utilisation U]
-//                          [--max-fender-force-kn F] [--criteria FILE] [--check-interpolation]
+//                          [--max-fender-force-kn F] [--max-fender-utilisation U] [--criteria FILE]
+//                          [--check-interpolation]
 //                          [--spreading cos-2s|cos-n --spreading-exponent E]
 //                          [--duration-h 1] [--seed S] [--first-order-only] [--threads N] --out OUT
 // Limiting Hs of a ship at its berth per heading and zero-crossing period (docs/mooring.md,
@@ -50,6 +51,11 @@ void run_berth_limits(const BerthLimitsOptions& o, const workability::Progress& 
       if (criteria.max_line_utilisation > 0.0)
         throw InputError("--max-line-utilisation", "", "the criteria file already limits the line utilisation; give one of the two");
       criteria.max_line_utilisation = from_file.max_line_utilisation;
+    }
+    if (from_file.max_fender_utilisation > 0.0) {
+      if (criteria.max_fender_utilisation > 0.0)
+        throw InputError("--max-fender-utilisation", "", "the criteria file already limits the fender utilisation; give one of the two");
+      criteria.max_fender_utilisation = from_file.max_fender_utilisation;
     }
   }
   mooring::BerthLimitRequest r;
@@ -116,6 +122,9 @@ const bool registered = workability::cli::register_command(
           ->check(CLI::Range(0.0, 10.0));
       sub.add_option("--max-fender-force-kn", o->criteria.max_fender_force_kn, "Worst fender's force in kN")
           ->check(CLI::Range(0.0, 1e6));
+      sub.add_option("--max-fender-utilisation", o->criteria.max_fender_utilisation,
+                     "Worst fender's max force / rated reaction (the last force of its curve)")
+          ->check(CLI::Range(0.0, 10.0));
       sub.add_option("--criteria", o->criteria_file,
                      "Motion criteria of a berthed ship (docs/formats/criteria.md; e.g. criteria/sea21-container.toml)");
       sub.add_option("--spreading", o->spreading, "long-crested (default), cos-2s or cos-n: short-crested seas about each heading");

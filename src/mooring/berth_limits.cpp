@@ -28,6 +28,9 @@ std::vector<double> measures(const MooredRun& run, const Berth& berth, const std
       for (std::size_t l = 0; l < berth.lines.size(); ++l) m = std::max(m, run.statistics[6 + l].max / run.statistics[6 + l].breaking_load);
     if (n == "fender_force")
       for (std::size_t f = 0; f < berth.fenders.size(); ++f) m = std::max(m, run.statistics[6 + berth.lines.size() + f].max);
+    if (n == "fender_utilisation")  // the record's forces are in kN
+      for (std::size_t f = 0; f < berth.fenders.size(); ++f)
+        m = std::max(m, run.statistics[6 + berth.lines.size() + f].max * 1e3 / rated_reaction_n(berth.fenders[f]));
     out.push_back(m);
   }
   for (const MotionCriterion& mc : motions) {
@@ -53,6 +56,7 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
   add("sway_peak_to_peak", c.max_sway_peak_to_peak_m);
   add("line_utilisation", c.max_line_utilisation);
   add("fender_force", c.max_fender_force_kn);
+  add("fender_utilisation", c.max_fender_utilisation);
   const std::size_t berth_criteria = out.criterion_names.size();
   for (const MotionCriterion& m : c.motions) {
     if (!(m.limit > 0.0) || m.dof < 0 || m.dof > 5)
@@ -68,6 +72,8 @@ BerthLimits berth_limiting_hs(const hydro::HydroDB& db, const Berth& berth, cons
     throw InputError("criteria", "line utilisation", "the berth has no lines");
   if (c.max_fender_force_kn > 0.0 && berth.fenders.empty())
     throw InputError("criteria", "fender force", "the berth has no fenders");
+  if (c.max_fender_utilisation > 0.0 && berth.fenders.empty())
+    throw InputError("criteria", "fender utilisation", "the berth has no fenders");
   for (std::size_t k = 0; k < r.tz_s.size(); ++k)
     if (!(r.tz_s[k] > 0.0) || (k > 0 && !(r.tz_s[k] > r.tz_s[k - 1])))
       throw InputError("--tz", "", "periods must be positive and ascending");

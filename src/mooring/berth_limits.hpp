@@ -31,6 +31,7 @@ struct BerthCriteria {
   double max_sway_peak_to_peak_m = 0.0;
   double max_line_utilisation = 0.0;  ///< max tension / breaking load, worst line
   double max_fender_force_kn = 0.0;   ///< worst fender
+  double max_fender_utilisation = 0.0;  ///< max force / rated reaction, worst fender
   std::vector<MotionCriterion> motions;
 };
 
@@ -69,7 +70,7 @@ struct InterpolationCheck {
 };
 
 struct BerthLimits {
-  std::vector<std::string> criterion_names;  ///< surge_peak_to_peak, sway_peak_to_peak, line_utilisation, fender_force, then the motions' names (those checked)
+  std::vector<std::string> criterion_names;  ///< surge_peak_to_peak, sway_peak_to_peak, line_utilisation, fender_force, fender_utilisation, then the motions' names (those checked)
   std::vector<BerthLimitCell> cells;         ///< heading by heading, periods ascending within each
   std::vector<double> headings_deg;          ///< in the request's order: the database's nearest (long-crested) or as asked (short-crested)
   std::vector<InterpolationCheck> checks;    ///< with check_interpolation

@@ -50,6 +50,10 @@ struct Fender {
   double friction = 0.0;
 };
 
+/// A fender's rated reaction [N]: the largest force of its curve, which ends at its rated
+/// deflection (docs/formats/berth.md). A fender's utilisation is its force over this.
+[[nodiscard]] inline double rated_reaction_n(const Fender& f) { return f.force_n.empty() ? 0.0 : f.force_n.back(); }
+
 /// Tension of a line at length l [N]: 0 when slack.
 [[nodiscard]] double line_tension(const MooringLine& line, double length_m);
 

@@ -30,6 +30,9 @@ GridValues values_of(const MooredRun& run, const Berth& berth) {
   for (int d = 0; d < 6; ++d) g.std[static_cast<std::size_t>(d)] = run.statistics[static_cast<std::size_t>(d)].std * (d < 3 ? 1.0 : 1.0 / deg);
   for (std::size_t l = 0; l < berth.lines.size(); ++l)
     g.line_utilisation = std::max(g.line_utilisation, run.statistics[6 + l].max / run.statistics[6 + l].breaking_load);
+  for (std::size_t f = 0; f < berth.fenders.size(); ++f)  // the record's forces are in kN
+    g.fender_utilisation =
+        std::max(g.fender_utilisation, run.statistics[6 + berth.lines.size() + f].max * 1e3 / rated_reaction_n(berth.fenders[f]));
   return g;
 }
 
@@ -37,6 +40,7 @@ GridValues blend(const GridValues& a, const GridValues& b, double t) {
   GridValues g;
   for (std::size_t d = 0; d < 6; ++d) g.std[d] = (1.0 - t) * a.std[d] + t * b.std[d];
   g.line_utilisation = (1.0 - t) * a.line_utilisation + t * b.line_utilisation;
+  g.fender_utilisation = (1.0 - t) * a.fender_utilisation + t * b.fender_utilisation;
   return g;
 }
 
@@ -59,7 +63,8 @@ std::optional<GridValues> MooredResponseGrid::at(double heading, double tz, doub
   const std::size_t nt = tz_s.size(), nh = hs_m.size();
   // In Hs: the standard deviations linear on their value per metre of Hs (a linear system's is
   // constant; held beyond the grid); the line utilisation, which starts from its pretension at
-  // Hs 0, linear in Hs from there through the grid's values and along the last slope beyond.
+  // Hs 0, linear in Hs from there through the grid's values and along the last slope beyond;
+  // the fender utilisation the same way.
   auto along_hs = [&](std::size_t it) {
     const auto at_index = [&](std::size_t is) -> const GridValues& { return values[(ih * nt + it) * nh + is]; };
     GridValues out;
@@ -70,14 +75,18 @@ std::optional<GridValues> MooredResponseGrid::at(double heading, double tz, doub
       out.std[d] = hs * ((1.0 - t) * lo + t * hi);
     }
     // Utilisation nodes: (0, rest), then the grid's; piecewise linear, the last slope beyond.
-    std::vector<double> x{0.0}, y{rest_line_utilisation};
-    for (std::size_t is = 0; is < nh; ++is) {
-      x.push_back(hs_m[is]);
-      y.push_back(at_index(is).line_utilisation);
-    }
-    std::size_t q = 1;
-    while (q + 1 < x.size() && x[q] < hs) ++q;
-    out.line_utilisation = y[q - 1] + (y[q] - y[q - 1]) * (hs - x[q - 1]) / (x[q] - x[q - 1]);
+    auto utilisation = [&](double rest, double GridValues::*member) {
+      std::vector<double> x{0.0}, y{rest};
+      for (std::size_t is = 0; is < nh; ++is) {
+        x.push_back(hs_m[is]);
+        y.push_back(at_index(is).*member);
+      }
+      std::size_t q = 1;
+      while (q + 1 < x.size() && x[q] < hs) ++q;
+      return y[q - 1] + (y[q] - y[q - 1]) * (hs - x[q - 1]) / (x[q] - x[q - 1]);
+    };
+    out.line_utilisation = utilisation(rest_line_utilisation, &GridValues::line_utilisation);
+    out.fender_utilisation = utilisation(rest_fender_utilisation, &GridValues::fender_utilisation);
     return out;
   };
   if (extrapolated) *extrapolated = hs > hs_m.back() * (1.0 + 1e-9);
@@ -102,6 +111,8 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
     const PointForces at_rest = mooring_forces(berth.lines, berth.fenders, hydro::Vector6::Zero(), hydro::Vector6::Zero());
     for (std::size_t l = 0; l < berth.lines.size(); ++l)
       g.rest_line_utilisation = std::max(g.rest_line_utilisation, at_rest.line_tension_n[l] / berth.lines[l].breaking_load_n);
+    for (std::size_t f = 0; f < berth.fenders.size(); ++f)
+      g.rest_fender_utilisation = std::max(g.rest_fender_utilisation, at_rest.fender_force_n[f] / rated_reaction_n(berth.fenders[f]));
   }
   const bool short_crested = r.spreading.kind != waves::SpreadingKind::long_crested;
   // The grid keeps the headings as asked (the study's sea-state model meets them there); the
@@ -156,16 +167,16 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
   const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (std::size_t i = grid_runs; i < points.size(); ++i) {
     const GridValues interp = *g.at(g.headings_rad[points[i].ih], points[i].tz, points[i].hs);
-    for (std::size_t d = 0; d <= 6; ++d) {
+    for (std::size_t d = 0; d <= 7; ++d) {
       GridCheck c;
       c.heading_deg = g.headings_rad[points[i].ih] * deg;
       c.tz_s = points[i].tz;
       c.hs_m = points[i].hs;
-      c.quantity = d < 6 ? std::string(names[d]) + "_std" : "line_utilisation";
-      if (d == 6 && berth.lines.empty()) continue;
-      c.dof = d < 6 ? static_cast<int>(d) : -1;
-      c.direct = d < 6 ? out[i].std[d] : out[i].line_utilisation;
-      c.interpolated = d < 6 ? interp.std[d] : interp.line_utilisation;
+      if ((d == 6 && berth.lines.empty()) || (d == 7 && berth.fenders.empty())) continue;
+      c.quantity = d < 6 ? std::string(names[d]) + "_std" : (d == 6 ? "line_utilisation" : "fender_utilisation");
+      c.dof = d < 6 ? static_cast<int>(d) : (d == 6 ? -1 : -2);
+      c.direct = d < 6 ? out[i].std[d] : (d == 6 ? out[i].line_utilisation : out[i].fender_utilisation);
+      c.interpolated = d < 6 ? interp.std[d] : (d == 6 ? interp.line_utilisation : interp.fender_utilisation);
       g.checks.push_back(c);
     }
   }
@@ -191,7 +202,9 @@ MooredResponseGrid moored_response_grid(const hydro::HydroDB& db, const Berth& b
       for (std::size_t i = 0; i < g.values.size(); ++i) {
         const GridValues& v = g.values[i];
         const double hs = g.hs_m[i % nh];
-        const double q = c.dof < 0 ? v.line_utilisation : v.std[static_cast<std::size_t>(c.dof)];
+        const double q = c.dof == -1 ? v.line_utilisation
+                         : c.dof == -2 ? v.fender_utilisation
+                                       : v.std[static_cast<std::size_t>(c.dof)];
         largest = std::max(largest, q / hs);
       }
       largest *= c.hs_m;
@@ -220,7 +233,8 @@ class MooredModel final : public operability::SeaStateModel {
 
   std::optional<double> statistic(const operability::Criterion& c, double heading_rad, const waves::Spectrum& s,
                                   std::vector<std::string>& messages) const override {
-    if (c.response != operability::Response::motion && c.response != operability::Response::line_utilisation)
+    if (c.response != operability::Response::motion && c.response != operability::Response::line_utilisation &&
+        c.response != operability::Response::fender_utilisation)
       return std::nullopt;
     // The spectrum's own Tz (the DNV relation, Tp / Tz = 1.40492 for Pierson-Moskowitz: the
     // grid's 1.4049 to 1e-5).
@@ -235,6 +249,7 @@ class MooredModel final : public operability::SeaStateModel {
       messages.push_back(fmt::format("moored grid: Hs above the grid's {:g} m: responses per metre of Hs held from there",
                                      grid_->hs_m.back()));
     if (c.response == operability::Response::line_utilisation) return v->line_utilisation;  // record-max
+    if (c.response == operability::Response::fender_utilisation) return v->fender_utilisation;
     return record_statistic(c.statistic.statistic, v->std[static_cast<std::size_t>(c.dof)]);
   }
 

@@ -40,13 +40,14 @@ struct MooredGridRequest {
 struct GridValues {
   std::array<double, 6> std{};  ///< each DOF's standard deviation [m, rad]
   double line_utilisation = 0.0;  ///< worst line's max tension / breaking load
+  double fender_utilisation = 0.0;  ///< worst fender's max force / rated reaction
 };
 
 /// The interpolated against the simulated value of one quantity at a point between grid points.
 struct GridCheck {
   double heading_deg = 0.0, tz_s = 0.0, hs_m = 0.0;
-  std::string quantity;  ///< surge_std .. yaw_std [m, rad], line_utilisation
-  int dof = -1;          ///< 0..5 for the standard deviations, -1 for the line utilisation
+  std::string quantity;  ///< surge_std .. yaw_std [m, rad], line_utilisation, fender_utilisation
+  int dof = -1;          ///< 0..5 for the standard deviations, -1 the line utilisation, -2 the fender utilisation
   double direct = 0.0, interpolated = 0.0;
 };
 
@@ -55,13 +56,14 @@ struct MooredResponseGrid {
   std::vector<double> tz_s, hs_m;
   std::vector<GridValues> values;    ///< [(ih * ntz + it) * nhs + is]
   double rest_line_utilisation = 0.0;  ///< the worst line's pretension over its breaking load, at rest
+  double rest_fender_utilisation = 0.0;  ///< the worst fender's force at rest over its rated reaction
   std::vector<GridCheck> checks;
   std::vector<std::string> notes;
 
   /// The values at a sea state between grid points: linear in Tz; in Hs, the standard
   /// deviations linear on their value per metre of Hs (exact for a linear system; held per metre
-  /// below the smallest and above the largest Hs), the line utilisation linear in Hs from its
-  /// value at rest (at Hs 0) through the grid's, along its last slope beyond. `extrapolated` is
+  /// below the smallest and above the largest Hs), the line and fender utilisations linear in Hs
+  /// from their values at rest (at Hs 0) through the grid's, along the last slope beyond. `extrapolated` is
   /// set above the largest Hs. std::nullopt for a heading not on the grid.
   [[nodiscard]] std::optional<GridValues> at(double heading_rad, double tz_s, double hs_m, bool* extrapolated = nullptr) const;
 };
@@ -73,8 +75,9 @@ struct MooredResponseGrid {
                                                       const MooredGridRequest& request, const Progress& progress);
 
 /// The grid as a sea-state model: it answers every rigid-body motion criterion with statistic
-/// significant (2 std), characteristic (2 sqrt(2) std) or rms, and line-utilisation (the worst
-/// line's max tension over breaking load in the record), for Pierson-Moskowitz spectra at the
+/// significant (2 std), characteristic (2 sqrt(2) std) or rms, line-utilisation (the worst
+/// line's max tension over breaking load in the record) and fender-utilisation (the worst
+/// fender's max force over its rated reaction), for Pierson-Moskowitz spectra at the
 /// grid's headings. A sea state beyond the grid's periods takes the nearest period's
 /// responses, and above its largest Hs the responses per metre of Hs held there; each says so
 /// in a message (the study's notes count them).

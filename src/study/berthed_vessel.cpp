@@ -28,9 +28,12 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
                        const operability::CriteriaSet& set, VesselResponses& responses, const Progress& progress) {
   mooring::require_moored_criteria(set);
   const mooring::Berth berth = mooring::read_berth(vs.berth);
-  for (const auto& c : set.criteria)
+  for (const auto& c : set.criteria) {
     if (c.response == operability::Response::line_utilisation && berth.lines.empty())
       throw InputError(set.file, "criterion " + c.name, fmt::format("line-utilisation: berth {} ({}) has no lines", berth.name, vs.berth));
+    if (c.response == operability::Response::fender_utilisation && berth.fenders.empty())
+      throw InputError(set.file, "criterion " + c.name, fmt::format("fender-utilisation: berth {} ({}) has no fenders", berth.name, vs.berth));
+  }
   const bool wamit = vs.source == VesselSource::wamit;
   const mooring::MooredShip ship =
       mooring::moored_ship(wamit ? vs.path : std::string(), wamit ? std::string() : vs.path,
@@ -55,8 +58,13 @@ void add_berthed_model(const VesselSpec& vs, const StudySpec& spec, const std::v
   std::string where;
   for (const auto& ch : grid->checks)
     for (const auto& c : set.criteria) {
-      const bool line = c.response == operability::Response::line_utilisation;
-      if (line ? ch.dof != -1 : (ch.dof < 0 || ch.dof != static_cast<int>(c.dof))) continue;
+      // A utilisation's check has dof -1 (lines) or -2 (fenders); a motion's its DOF.
+      const bool line = c.response == operability::Response::line_utilisation ||
+                        c.response == operability::Response::fender_utilisation;
+      const int wanted = c.response == operability::Response::line_utilisation     ? -1
+                         : c.response == operability::Response::fender_utilisation ? -2
+                                                                                   : static_cast<int>(c.dof);
+      if (ch.dof != wanted) continue;
       // Each statistic is proportional to the standard deviation: the statistic of the difference.
       const double difference = std::abs(ch.interpolated - ch.direct);
       const double e = (line ? difference : mooring::record_statistic(c.statistic.statistic, difference)) / c.stop_limit;

@@ -19,13 +19,14 @@ const char* to_string(Response r) {
     case Response::dp_excursion: return "dp-excursion";
     case Response::dp_utilisation: return "dp-utilisation";
     case Response::line_utilisation: return "line-utilisation";
+    case Response::fender_utilisation: return "fender-utilisation";
   }
   return "?";
 }
 
 bool is_linear_rao_response(Response r) {
   return r != Response::moonpool_relative_motion && r != Response::dp_excursion && r != Response::dp_utilisation &&
-         r != Response::line_utilisation;
+         r != Response::line_utilisation && r != Response::fender_utilisation;
 }
 
 void resolve_points(CriteriaSet& set, const std::vector<std::pair<std::string, Eigen::Vector3d>>& points) {

@@ -29,6 +29,7 @@ enum class Response {
   dp_excursion,                 ///< low-frequency horizontal excursion on DP, the larger of surge and sway (needs thrusters)
   dp_utilisation,               ///< thrust utilisation under the mean loads, quasi-static (needs thrusters)
   line_utilisation,             ///< a berthed ship's worst line, max tension / breaking load over the record (needs a berth)
+  fender_utilisation,           ///< a berthed ship's worst fender, max force / rated reaction over the record (needs a berth)
 };
 [[nodiscard]] const char* to_string(Response r);
 

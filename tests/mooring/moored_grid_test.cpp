@@ -10,6 +10,9 @@
 
 #include "core/error.hpp"
 #include "hydro/io/wamit.hpp"
+#include "mooring/berth_limits.hpp"
+#include "mooring/io/berth_criteria.hpp"
+#include "mooring/io/berth_reader.hpp"
 #include "mooring/moored_response_grid.hpp"
 #include "mooring/moored_run.hpp"
 #include "response/equations_of_motion.hpp"
@@ -105,4 +108,91 @@ TEST(MooredGrid, LinearSystemInterpolatesExactlyInHsAndFeedsTheLimitSearch) {
   // An MPM criterion is not the grid's to answer.
   set.criteria[0].statistic.statistic = workability::waves::Statistic::mpm_n;
   EXPECT_THROW(mooring::require_moored_criteria(set), workability::InputError);
+}
+
+TEST(MooredGrid, FenderUtilisationIsTheWorstFendersForceOverItsRatedReaction) {
+  // The tanker at its quay (berths/tanker-quay.toml: 10 lines, 4 fenders), first order, quartering
+  // seas: the grid's fender utilisation at a grid point is the run's worst fender force over
+  // that fender's rated reaction (the last force of its curve), the model answers it through a
+  // fender-utilisation criterion, and berth-limits' fender_utilisation limit is where the
+  // simulated utilisation crosses it.
+  WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
+  const auto db = hydro::read_wamit((workability::test::shared_data() / "hydro/wamit-tanker/tanker").string());
+  const mooring::Berth berth = mooring::read_berth((workability::test::source_dir() / "berths/tanker-quay.toml").string());
+  ASSERT_EQ(berth.fenders.size(), 4u);
+  mooring::MooredGridRequest r;
+  r.headings_rad = {3 * pi / 4};
+  r.tz_s = {8.0};
+  r.hs_m = {1.0, 2.0};
+  r.duration_s = 1200.0;
+  r.second_order = false;
+  r.check_points = 0;
+  const auto grid = std::make_shared<const mooring::MooredResponseGrid>(
+      mooring::moored_response_grid(db, berth, r, workability::Progress{true}));
+  mooring::MooredSeaState sea;
+  sea.hs_m = 2.0;
+  sea.tp_s = 1.4049 * 8.0;
+  sea.heading_rad = 3 * pi / 4;
+  sea.duration_s = r.duration_s;
+  sea.second_order = false;
+  const auto run = mooring::run_moored(db, berth, sea, 0.5);
+  double worst = 0.0;
+  for (std::size_t f = 0; f < berth.fenders.size(); ++f)
+    worst = std::max(worst, run.statistics[6 + berth.lines.size() + f].max * 1e3 / berth.fenders[f].force_n.back());
+  std::printf("tanker at its quay, Hs 2 m, Tz 8 s from 135 deg: worst fender at %.1f %% of its rated reaction (at rest %.1f %%)\n",
+              100.0 * worst, 100.0 * grid->rest_fender_utilisation);
+  ASSERT_GT(worst, 0.0);
+  EXPECT_NEAR(grid->values[1].fender_utilisation, worst, 1e-9 * worst);
+  EXPECT_GE(grid->values[1].fender_utilisation, grid->values[0].fender_utilisation);
+  // Between rest (Hs 0) and the first grid point: linear.
+  const auto half = grid->at(3 * pi / 4, 8.0, 0.5);
+  ASSERT_TRUE(half.has_value());
+  EXPECT_NEAR(half->fender_utilisation, 0.5 * (grid->rest_fender_utilisation + grid->values[0].fender_utilisation), 1e-12);
+
+  op::Criterion fenders;
+  fenders.name = "fenders";
+  fenders.response = op::Response::fender_utilisation;
+  fenders.statistic.statistic = workability::waves::Statistic::record_max;
+  fenders.stop_limit = fenders.resume_limit = 0.8;
+  fenders.unit = "fraction";
+  op::CriteriaSet set;
+  set.file = "test";
+  set.criteria.push_back(fenders);
+  EXPECT_NO_THROW(mooring::require_moored_criteria(set));
+  EXPECT_EQ(mooring::berth_criteria(set).max_fender_utilisation, 0.8);
+  std::vector<std::string> said;
+  const auto sea_2m = workability::waves::make_spectrum([] {
+    workability::waves::SpectrumParameters p;
+    p.shape = workability::waves::SpectrumShape::pierson_moskowitz;
+    p.hs_m = 2.0;
+    p.period_s = 8.0;
+    p.period_kind = workability::waves::PeriodKind::tz;
+    return p;
+  }());
+  const auto u = mooring::moored_model(grid)->statistic(fenders, 3 * pi / 4, sea_2m, said);
+  ASSERT_TRUE(u.has_value());
+  EXPECT_NEAR(*u, worst, 1e-4 * worst);
+
+  // berth-limits: the limit for a utilisation of 1.2 x the 2 m run's lies above 2 m, for
+  // 0.8 x below (the same seed and record, so the same realisation scaled).
+  for (const double factor : {0.8, 1.2}) {
+    mooring::BerthCriteria c;
+    c.max_fender_utilisation = factor * worst;
+    mooring::BerthLimitRequest q;
+    q.tz_s = {8.0};
+    q.headings_rad = {3 * pi / 4};
+    q.duration_s = r.duration_s;
+    q.second_order = false;
+    q.hs_max_m = 6.0;
+    const mooring::BerthLimits limits = mooring::berth_limiting_hs(db, berth, c, q);
+    ASSERT_EQ(limits.criterion_names.size(), 1u);
+    EXPECT_EQ(limits.criterion_names[0], "fender_utilisation");
+    const double hs = limits.cells[0].limiting_hs_m[0];
+    std::printf("fender utilisation limit %.3f: Hs %.2f m\n", factor * worst, hs);
+    if (factor < 1.0) {
+      EXPECT_LT(hs, 2.0);
+    } else {
+      EXPECT_GT(hs, 2.0);
+    }
+  }
 }

@@ -60,6 +60,9 @@ TEST(BerthStudy, WhatTheGridCannotAnswerIsRefused) {
   // A geographic heading policy: a berthed ship does not turn.
   const auto g = test::write_file(dir / "g.toml", berth_study("", "heading_policy = 'geographic'\nvessel_heading_deg = 10\n"));
   EXPECT_THROW((void)study::read_study(g.string()), InputError);
+  // A water depth: a berthed vessel lies in its berth's.
+  const auto d = test::write_file(dir / "d.toml", berth_study("", "water_depth_m = 20\n"));
+  EXPECT_THROW((void)study::read_study(d.string()), InputError);
   // The default grid spans the study's periods in steps of at most 1 s.
   EXPECT_EQ(study::default_moored_periods({3.0, 7.5, 5.0}), (std::vector<double>{3.0, 3.9, 4.8, 5.7, 6.6, 7.5}));
 }

@@ -180,6 +180,13 @@ TEST(CriteriaReader, ShippedSetsParse) {
   EXPECT_EQ(lines.criteria[6].statistic.statistic, waves::Statistic::record_max);
   EXPECT_DOUBLE_EQ(lines.criteria[6].stop_limit, 0.5);
   EXPECT_FALSE(operability::is_linear_rao_response(operability::Response::line_utilisation));
+  // The worst fender's force over its rated reaction, likewise over the record.
+  const auto fenders = one_criterion("response = 'fender-utilisation'\nstatistic = 'record-max'\nstop = 90\nunit = '%'\n");
+  EXPECT_EQ(fenders.criteria[0].response, operability::Response::fender_utilisation);
+  EXPECT_DOUBLE_EQ(fenders.criteria[0].stop_limit, 0.9);
+  EXPECT_FALSE(operability::is_linear_rao_response(operability::Response::fender_utilisation));
+  EXPECT_THROW((void)one_criterion("response = 'fender-utilisation'\nstatistic = 'significant'\nstop = 90\nunit = '%'\n"),
+               InputError);
 }
 
 TEST(CriteriaReader, BadCriteriaGetOneLineNamingTheField) {
@@ -215,7 +222,7 @@ TEST(CriteriaReader, BadCriteriaGetOneLineNamingTheField) {
             "test.toml: criterion c, field statistic: line-utilisation is the largest over the simulated record: statistic = "
             "\"record-max\"");
   EXPECT_EQ(message("response = 'surge'\nstatistic = 'record-max'\nstop = 1\nunit = 'm'\n"),
-            "test.toml: criterion c, field statistic: record-max is for line-utilisation only");
+            "test.toml: criterion c, field statistic: record-max is for line-utilisation and fender-utilisation only");
   EXPECT_THROW((void)operability::read_criteria("/nonexistent.toml"), InputError);
 }
 

@@ -15,16 +15,21 @@ BerthCriteria berth_criteria(const operability::CriteriaSet& set) {
       out.max_line_utilisation = c.stop_limit;  // the reader holds its statistic to record-max
       continue;
     }
+    if (c.response == operability::Response::fender_utilisation) {
+      out.max_fender_utilisation = c.stop_limit;
+      continue;
+    }
     if (c.response != operability::Response::motion)
       throw InputError(set.file, where + ".response",
-                       fmt::format("criterion \"{}\": a berth takes rigid-body motions (surge .. yaw) and line-utilisation only", c.name));
+                       fmt::format("criterion \"{}\": a berth takes rigid-body motions (surge .. yaw), line-utilisation and fender-utilisation only", c.name));
     const waves::Statistic s = c.statistic.statistic;
     if (s != waves::Statistic::significant && s != waves::Statistic::characteristic && s != waves::Statistic::rms)
       throw InputError(set.file, where + ".statistic",
                        fmt::format("criterion \"{}\": a berth judges a record by significant, characteristic or rms", c.name));
     // The names berth-limits gives its own criteria and the set's row name the rows of
     // limiting_hs.csv too.
-    for (const char* reserved : {"all", "surge_peak_to_peak", "sway_peak_to_peak", "line_utilisation", "fender_force"})
+    for (const char* reserved : {"all", "surge_peak_to_peak", "sway_peak_to_peak", "line_utilisation", "fender_force",
+                                 "fender_utilisation"})
       if (c.name == reserved)
         throw InputError(set.file, where + ".name",
                          fmt::format("criterion \"{}\": the name is berth-limits' own (it names rows of limiting_hs.csv)", c.name));

@@ -45,6 +45,7 @@ const ResponseName response_names[] = {
     {"dp-excursion", Response::dp_excursion, -1, {}},
     {"dp-utilisation", Response::dp_utilisation, -1, {}},
     {"line-utilisation", Response::line_utilisation, -1, {}},
+    {"fender-utilisation", Response::fender_utilisation, -1, {}},
 };
 
 enum class Dimension { length, angle, velocity, acceleration, fraction };
@@ -57,7 +58,8 @@ Dimension dimension_of(Response r, std::optional<hydro::Dof> dof) {
     case Response::acceleration:
     case Response::transverse_acceleration_felt: return Dimension::acceleration;
     case Response::dp_utilisation:
-    case Response::line_utilisation: return Dimension::fraction;
+    case Response::line_utilisation:
+    case Response::fender_utilisation: return Dimension::fraction;
     default: return Dimension::length;
   }
 }
@@ -109,7 +111,8 @@ CriteriaSet parse_criteria(const std::string& text, const std::string& path) {
     if (found->dof) c.dof = *found->dof;
     if (found->axis >= 0) c.axis = found->axis;
     const bool dp = c.response == Response::dp_excursion || c.response == Response::dp_utilisation;
-    const bool lines = c.response == Response::line_utilisation;
+    // The berth's record maxima: the worst line's and the worst fender's utilisation.
+    const bool lines = c.response == Response::line_utilisation || c.response == Response::fender_utilisation;
     const bool needs_point = c.response != Response::motion && !dp && !lines;
     if (auto name = t.optional_string("point")) c.point_name = *name;
     if (t.contains("point_m")) {
@@ -122,7 +125,7 @@ CriteriaSet parse_criteria(const std::string& text, const std::string& path) {
     if (!needs_point && (!c.point_name.empty() || c.point_m))
       throw InputError(path, where + ", field point",
                        dp      ? "a DP response is the vessel's, at midship; remove the point"
-                       : lines ? "the line utilisation is the berth's worst line; remove the point"
+                       : lines ? "a line or fender utilisation is the berth's worst line or fender; remove the point"
                                : "a rigid-body motion is given at the reference point; remove the point");
     c.statistic.statistic = waves::parse_statistic(t.string("statistic"), path, where + ", field statistic");
     // The utilisation is a quasi-static check and nothing else is.
@@ -134,8 +137,9 @@ CriteriaSet parse_criteria(const std::string& text, const std::string& path) {
     // A line's utilisation is judged on its largest tension over the record, and only it is.
     if (lines != (c.statistic.statistic == waves::Statistic::record_max))
       throw InputError(path, where + ", field statistic",
-                       lines ? "line-utilisation is the largest over the simulated record: statistic = \"record-max\""
-                             : "record-max is for line-utilisation only");
+                       lines ? fmt::format("{} is the largest over the simulated record: statistic = \"record-max\"",
+                                           to_string(c.response))
+                             : std::string("record-max is for line-utilisation and fender-utilisation only"));
     if (auto n = t.optional_number("oscillations")) c.statistic.oscillations = *n;
     if (auto d = t.optional_number("duration_h")) c.statistic.duration_s = *d * 3600.0;
     throw_if_invalid(waves::validate(c.statistic), path, where);
