@@ -87,6 +87,58 @@ struct SeaStateRaoResult {
 };
 using SeaStateRaos = std::function<SeaStateRaoResult(double heading_rad, const waves::Spectrum&)>;
 
+/// Each criterion's statistic in the sea states of a grid of headings and periods, by the route
+/// the limit search takes (docs/method.md section 4): the first sea-state model that handles the
+/// criterion; else, for a linear RAO response, the RAOs of the sea state when the vessel has
+/// sea-state-dependent RAOs; else the linear RAOs, whose statistic scales with Hs. The fine
+/// frequency grid, the unit-Hs spectra and the |H|^2 of every criterion and heading are made once.
+class CriterionStatistics {
+ public:
+  /// Throws std::invalid_argument for invalid options, InputError for an RAO set of fewer than
+  /// two frequencies.
+  CriterionStatistics(const response::RaoSet& raos, const CriteriaSet& set, std::vector<double> heading_rad,
+                      std::vector<double> period_s, const LimitOptions& options = {}, SeaStateModels models = {},
+                      SeaStateRaos sea_state_raos = {});
+
+  enum class Route { model, sea_state_raos, linear, none };
+  /// The route of criterion ic at (ih, ip), and the model for Route::model (probed at Hs 1 m, as
+  /// the search does; its messages are appended).
+  [[nodiscard]] Route route(std::size_t ic, std::size_t ih, std::size_t ip, const SeaStateModel** model,
+                            std::vector<std::string>& messages) const;
+  /// The statistic [SI] by a known route at Hs [m]; the sea state's RAO messages go to `messages`.
+  [[nodiscard]] double value(Route route, const SeaStateModel* model, std::size_t ic, std::size_t ih, std::size_t ip,
+                             double hs_m, std::vector<std::string>& messages) const;
+  /// The same, the route found first; std::nullopt when no route evaluates the criterion.
+  [[nodiscard]] std::optional<double> value(std::size_t ic, std::size_t ih, std::size_t ip, double hs_m,
+                                            std::vector<std::string>& messages) const;
+
+  [[nodiscard]] const CriteriaSet& criteria() const { return set_; }
+  [[nodiscard]] const response::RaoSet& raos() const { return raos_; }
+  [[nodiscard]] const SeaStateModels& models() const { return models_; }
+  [[nodiscard]] const SeaStateRaos& sea_state_raos() const { return sea_state_raos_; }
+  [[nodiscard]] const std::vector<double>& heading_rad() const { return heading_rad_; }
+  [[nodiscard]] const std::vector<double>& period_s() const { return period_s_; }
+  [[nodiscard]] const LimitOptions& options() const { return options_; }
+  /// The unit-Hs spectrum of period ip.
+  [[nodiscard]] const waves::Spectrum& unit_spectrum(std::size_t ip) const { return unit_spectra_[ip]; }
+  /// Share of the wave energy m0 outside the RAO frequency range, period ip [-].
+  [[nodiscard]] double energy_outside_raos(std::size_t ip) const { return energy_outside_[ip]; }
+
+ private:
+  response::RaoSet raos_;
+  CriteriaSet set_;
+  std::vector<double> heading_rad_, period_s_;
+  LimitOptions options_;
+  SeaStateModels models_;
+  SeaStateRaos sea_state_raos_;
+  std::vector<double> fine_;
+  waves::MomentWeights weights_;
+  std::vector<waves::Spectrum> unit_spectra_;
+  std::vector<Eigen::VectorXd> unit_density_;
+  std::vector<double> energy_outside_;
+  std::vector<Eigen::VectorXd> g_fine_;  // |H|^2 on the fine grid, [ic * nh + ih] (linear criteria)
+};
+
 /// Limiting Hs per heading x period x criterion. Storage [(ih * np + ip) * nc + ic].
 struct LimitTable {
   std::vector<double> heading_rad;

@@ -196,3 +196,10 @@ add_test(NAME cli.interrupted_run_leaves_no_output
          COMMAND sh -c "rm -rf ${CLI_OUT}/interrupted; ${WK} -q jobs --climate ${NS} --workable-states 3 --job-hours 240 --method monte-carlo --realisations 100000000 --out ${CLI_OUT}/interrupted & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo status=$?; if [ -e ${CLI_OUT}/interrupted ]; then echo left-behind; else echo clean; fi")
 set_tests_properties(cli.interrupted_run_leaves_no_output PROPERTIES PASS_REGULAR_EXPRESSION
   "interrupted; no output was written\nstatus=130\nclean")
+
+# A response table (docs/response_table.md): 2 headings x 2 periods x 2 heights x the DSV's six
+# motion criteria, its header, its rows and its manifest's criteria.
+add_test(NAME cli.response_table_dsv80
+         COMMAND sh -c "${WK} -q response-table --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${PROJECT_SOURCE_DIR}/criteria/marin-dsv-motions.toml --headings 90,180 --tz 6,8 --hs 1,2 --out ${CLI_OUT}/response_table && head -1 ${CLI_OUT}/response_table/response_table.csv && grep -c , ${CLI_OUT}/response_table/response_table.csv && grep '^criteria_names' ${CLI_OUT}/response_table/manifest.toml")
+set_tests_properties(cli.response_table_dsv80 PROPERTIES PASS_REGULAR_EXPRESSION
+                     "^heading_deg,tz_s,hs_m,criterion,value,unit,stop_limit,utilisation\n49\ncriteria_names = \\[\"heave\", \"pitch\", \"roll\"")
