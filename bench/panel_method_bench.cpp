@@ -5,6 +5,7 @@
 // costs more per panel pair.
 // Target (ours, no issue sets one): the study grid in under 60 s on this machine's 2 cores.
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <thread>
 
@@ -25,10 +26,12 @@ PanelMethodOptions options(int frequencies) {
   return o;
 }
 
-void BM_PanelMethodBoxBarge(benchmark::State& state) {
+// The box barge's database on state.range(0) frequencies, in water `depth_m` deep.
+void run_box_barge(benchmark::State& state, double depth_m) {
   const VesselModel v = read_vessel(std::string(WORKABILITY_SOURCE_DIR) + "/vessels/box-barge-100x20x5");
   PanelMethodOptions o = options(static_cast<int>(state.range(0)));
   o.panel_size_m = v.hydrodynamics.panel_size_m;
+  o.water_depth_m = depth_m;
   for (auto _ : state) {
     HydroDB db = panel_method_database(v, o);
     benchmark::DoNotOptimize(db.excitation.data());
@@ -36,20 +39,11 @@ void BM_PanelMethodBoxBarge(benchmark::State& state) {
   state.counters["frequencies"] = static_cast<double>(o.omega_rad_s.size());
   state.counters["cores"] = std::thread::hardware_concurrency();
 }
+
+void BM_PanelMethodBoxBarge(benchmark::State& state) { run_box_barge(state, std::numeric_limits<double>::infinity()); }
 BENCHMARK(BM_PanelMethodBoxBarge)->Arg(1)->Arg(48)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-void BM_PanelMethodBoxBargeTenMetresOfWater(benchmark::State& state) {
-  const VesselModel v = read_vessel(std::string(WORKABILITY_SOURCE_DIR) + "/vessels/box-barge-100x20x5");
-  PanelMethodOptions o = options(static_cast<int>(state.range(0)));
-  o.panel_size_m = v.hydrodynamics.panel_size_m;
-  o.water_depth_m = 10.0;
-  for (auto _ : state) {
-    HydroDB db = panel_method_database(v, o);
-    benchmark::DoNotOptimize(db.excitation.data());
-  }
-  state.counters["frequencies"] = static_cast<double>(o.omega_rad_s.size());
-  state.counters["cores"] = std::thread::hardware_concurrency();
-}
+void BM_PanelMethodBoxBargeTenMetresOfWater(benchmark::State& state) { run_box_barge(state, 10.0); }
 BENCHMARK(BM_PanelMethodBoxBargeTenMetresOfWater)->Arg(1)->Arg(48)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

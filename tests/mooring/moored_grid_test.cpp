@@ -25,6 +25,16 @@ namespace hydro = workability::hydro;
 namespace op = workability::operability;
 constexpr double pi = std::numbers::pi;
 
+// A Pierson-Moskowitz sea given by its zero-crossing period, as the grid's model reads it.
+workability::waves::Spectrum pierson_moskowitz_tz(double hs_m, double tz_s) {
+  workability::waves::SpectrumParameters p;
+  p.shape = workability::waves::SpectrumShape::pierson_moskowitz;
+  p.hs_m = hs_m;
+  p.period_s = tz_s;
+  p.period_kind = workability::waves::PeriodKind::tz;
+  return workability::waves::make_spectrum(p);
+}
+
 
 TEST(MooredGrid, LinearSystemInterpolatesExactlyInHsAndFeedsTheLimitSearch) {
   WORKABILITY_REQUIRE_SHARED("hydro/wamit-tanker/tanker.1");
@@ -93,14 +103,7 @@ TEST(MooredGrid, LinearSystemInterpolatesExactlyInHsAndFeedsTheLimitSearch) {
   line.stop_limit = line.resume_limit = 0.5;
   line.unit = "fraction";
   std::vector<std::string> said;
-  const auto unit_sea = workability::waves::make_spectrum([] {
-    workability::waves::SpectrumParameters p;
-    p.shape = workability::waves::SpectrumShape::pierson_moskowitz;
-    p.hs_m = 2.0;
-    p.period_s = 6.0;
-    p.period_kind = workability::waves::PeriodKind::tz;
-    return p;
-  }());
+  const auto unit_sea = pierson_moskowitz_tz(2.0, 6.0);
   const auto u = mooring::moored_model(grid)->statistic(line, pi, unit_sea, said);
   ASSERT_TRUE(u.has_value());
   EXPECT_NEAR(*u, grid->values[1].line_utilisation, 1e-4 * grid->values[1].line_utilisation);
@@ -161,14 +164,7 @@ TEST(MooredGrid, FenderUtilisationIsTheWorstFendersForceOverItsRatedReaction) {
   EXPECT_NO_THROW(mooring::require_moored_criteria(set));
   EXPECT_EQ(mooring::berth_criteria(set).max_fender_utilisation, 0.8);
   std::vector<std::string> said;
-  const auto sea_2m = workability::waves::make_spectrum([] {
-    workability::waves::SpectrumParameters p;
-    p.shape = workability::waves::SpectrumShape::pierson_moskowitz;
-    p.hs_m = 2.0;
-    p.period_s = 8.0;
-    p.period_kind = workability::waves::PeriodKind::tz;
-    return p;
-  }());
+  const auto sea_2m = pierson_moskowitz_tz(2.0, 8.0);
   const auto u = mooring::moored_model(grid)->statistic(fenders, 3 * pi / 4, sea_2m, said);
   ASSERT_TRUE(u.has_value());
   EXPECT_NEAR(*u, worst, 1e-4 * worst);
