@@ -9,8 +9,11 @@
 //   statistics.hpp  quadrature, moments m0 m1 m2 m4, response spectra, Tz, significant /
 //                   characteristic / MPM amplitudes, Rayleigh, Ochi-Bolton order statistics,
 //                   the Statistic a criterion names
+//   site_transformation.hpp  linear refraction and shoaling of a directional spectrum over
+//                   straight parallel contours, harbour amplification tables (docs/site_waves.md)
 #pragma once
 
 #include "waves/sea_state.hpp"
+#include "waves/site_transformation.hpp"
 #include "waves/spectrum.hpp"
 #include "waves/statistics.hpp"
