@@ -94,6 +94,8 @@ workability_stage(mooring DEPENDS workability hydro waves core PRIVATE_LIBS SUND
 workability_stage(operations DEPENDS workability jobs climate core)
 workability_stage(study DEPENDS workability response dp mooring hydro waves operations jobs climate core)
 workability_stage(report DEPENDS study workability operations dp jobs climate plot core)
+# Operability forecasts (docs/forecast.md): a forecast judged against a built response table.
+workability_stage(forecast DEPENDS study workability mooring operations waves climate plot core)
 
 # The executable: src/cli/*.cpp, one file per command; each file registers itself.
 file(GLOB WORKABILITY_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

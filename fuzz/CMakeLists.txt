@@ -5,7 +5,7 @@
 set(WORKABILITY_FUZZ_TARGETS
   climate_folder transition_matrix states scatter series_csv ndbc series_manifest state_series
   wamit_1 wamit_3 wamit_4 wamit_9 wamit_hst wamit_frc wamit_out capytaine capytaine_dataset
-  vessel_toml hull_sections criteria study rao_csv operation)
+  vessel_toml hull_sections criteria study rao_csv operation response_table harbour_table alpha_table)
 
 if(NOT WORKABILITY_FUZZ)
   # Without libFuzzer (the normal and the sanitizer builds): each target with stored crashers

@@ -96,6 +96,9 @@ assemble_seeds() {
   seed_text fuzz_ndbc example.dat $'#YY  MM DD hh mm WDIR WSPD GST  WVHT   DPD   APD MWD   PRES  ATMP  WTMP  DEWP  VIS  TIDE\n#yr  mo dy hr mn degT m/s  m/s     m   sec   sec degT   hPa  degC  degC  degC   mi    ft\n2012 01 01 00 50 296  5.5  6.3  0.89  5.56  4.60 999 1007.8 999.0 999.0 999.0 99.0 99.00\n2012 01 01 01 50 300  5.8  6.9  0.93  5.88  4.71 290 1008.1 999.0 999.0 999.0 99.0 99.00\n'
   seed_text fuzz_series_manifest example.toml $'file = "buoy.dat"\nformat = "ndbc"\ntime_step_h = 1\nhs_column = "WVHT"\ntz_column = "APD"\ntp_column = "none"\n'
   seed_text fuzz_capytaine_dataset empty ""
+  seed_parts fuzz_response_table small "$root/tests/forecast/data/small_table/manifest.toml" "$root/tests/forecast/data/small_table/response_table.csv"
+  seed fuzz_alpha_table "$root/operations/alpha-illustrative.csv"
+  seed_text fuzz_harbour_table example.csv $'# amplification at the berth\nperiod_s,direction_deg,amplification\n4,180,0.3\n4,240,0.5\n12,180,0.6\n12,240,0.9\n'
   seed_text fuzz_state_series example.csv $'time_utc,state\n2000-01-01 00:00,1\n2000-01-01 03:00,2\n2000-01-01 09:00,8\n'
   seed_text fuzz_rao_csv example.csv "$(printf '%s\n' '# RAOs' 'period_s,omega_rad_s,heading_deg,dof,amplitude,phase_deg'
     for dof in surge sway heave roll pitch yaw; do for h in 90 180; do

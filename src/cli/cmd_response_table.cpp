@@ -23,6 +23,8 @@ struct ResponseTableOptions {
   double gamma = 3.3;
   std::size_t check_points = 4;
   int threads = 0;
+  std::string berth;
+  double moored_duration_h = 1.0;
   std::string out;
 };
 
@@ -35,6 +37,8 @@ void run_response_table(const ResponseTableOptions& o, const workability::Progre
                                       : study::VesselSource::wamit;
   r.vessel.path = !o.vessel.empty() ? o.vessel : (!o.raos.empty() ? o.raos : o.wamit);
   r.vessel.name = r.vessel.path;
+  r.vessel.berth = o.berth;
+  r.moored_duration_h = o.moored_duration_h;
   r.criteria_file = o.criteria;
   for (double h : csv::parse_heading_grid(o.headings, "--headings")) r.heading_rad.push_back(h * deg);
   r.options.period_kind = o.tp.empty() ? waves::PeriodKind::tz : waves::PeriodKind::tp;
@@ -66,6 +70,10 @@ const bool registered = workability::cli::register_command(
       vessel->excludes(raos)->excludes(wamit);
       raos->excludes(wamit);
       sub.add_option("--criteria", o->criteria, "Criteria file (docs/formats/criteria.md)")->required();
+      auto* berth = sub.add_option("--berth", o->berth, "Berth file (docs/formats/berth.md): the ship at its berth, from time-domain runs on the table's grid");
+      berth->excludes(raos);
+      sub.add_option("--moored-duration-h", o->moored_duration_h, "A berthed ship: hours of each time-domain run (default 1)")
+          ->check(CLI::Range(0.1, 24.0));
       sub.add_option("--headings", o->headings, "Wave directions in deg: H,H,... or FROM:STEP:TO (default 0:15:180)");
       auto* tz = sub.add_option("--tz", o->tz, "Zero-crossing periods in s: T,T,... or FROM:STEP:TO (default 3:1:14)");
       auto* tp = sub.add_option("--tp", o->tp, "Peak periods in s instead of --tz");

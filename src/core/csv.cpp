@@ -227,6 +227,7 @@ std::optional<int> engineering_decimals(std::string_view c) {
   if (contains("cost")) return 0;
   if (contains("interruptions")) return 2;
   if (contains("utilisation")) return 3;
+  if (ends("_m_s2")) return 3;  // accelerations
   if (ends("_pct") || ends("_deg") || ends("_h")) return 1;
   if (ends("_m") || ends("_s")) return 2;
   return std::nullopt;

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace workability::plot {
@@ -47,10 +48,14 @@ struct XYChart {
   std::vector<Bubble> bubbles;           // optional background
   std::string bubble_label;              // legend entry for the bubbles, e.g. "occurrence (area)"
   std::vector<double> horizontal_lines;  // optional reference lines (e.g. P = 0.5, 0.9 on a CDF), thin grey dashed
+  /// Optional shaded spans of x (e.g. a forecast's workable windows), [from, to] each, drawn
+  /// light green behind everything, in the legend as `band_label` when it is not empty.
+  std::vector<std::pair<double, double>> bands;
+  std::string band_label;
 };
 
 /// Throws std::invalid_argument for a chart without any finite point or bubble, x and y of
-/// different sizes, a negative or non-finite weight, a fixed axis with min >= max, a size too
+/// different sizes, a band that is not finite with from < to, a negative or non-finite weight, a fixed axis with min >= max, a size too
 /// small to hold the chart.
 [[nodiscard]] std::string svg(const XYChart& chart, Size size = {});
 

@@ -12,6 +12,9 @@ using namespace detail;
 
 bool finite_point(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
 
+// Okabe-Ito's bluish green, pale: the workable windows behind the lines.
+constexpr const char* band_colour = "#cdeee3";
+
 void check_data(const XYChart& chart) {
   bool any = false;
   for (const auto& s : chart.series) {
@@ -26,6 +29,9 @@ void check_data(const XYChart& chart) {
     any = any || (finite_point(b.x, b.y) && b.weight > 0);
   }
   if (!any) throw std::invalid_argument("plot: the chart \"" + chart.title + "\" has no finite point");
+  for (const auto& [from, to] : chart.bands)
+    if (!std::isfinite(from) || !std::isfinite(to) || !(from < to))
+      throw std::invalid_argument("plot: a band must be finite with from < to");
 }
 
 // The smallest gap between distinct values (0 if there is only one): bubbles on a grid get
@@ -72,6 +78,10 @@ void extents(const XYChart& chart, const BubbleGrid& g, Extent& ex, Extent& ey) 
     ey.add(b.y + g.gap_y / 2);
   }
   for (const double h : chart.horizontal_lines) ey.add(h);
+  for (const auto& [from, to] : chart.bands) {
+    ex.add(from);
+    ex.add(to);
+  }
 }
 
 Swatch swatch_of(LineStyle style) {
@@ -88,6 +98,7 @@ std::vector<LegendEntry> legend_entries(const XYChart& chart) {
   std::vector<LegendEntry> entries;
   if (!chart.bubbles.empty() && !chart.bubble_label.empty())
     entries.push_back({chart.bubble_label, "#999999", Swatch::bubble});
+  if (!chart.bands.empty() && !chart.band_label.empty()) entries.push_back({chart.band_label, band_colour, Swatch::box});
   for (std::size_t i = 0; i < chart.series.size(); ++i)
     if (!chart.series[i].label.empty())
       entries.push_back({chart.series[i].label, line_colour(chart.series[i].colour.value_or(i)), swatch_of(chart.series[i].style)});
@@ -105,6 +116,16 @@ void draw_bubbles(SvgWriter& w, const BubbleGrid& g, const Scale& sx, const Scal
   w.open("g", {attr("fill", "#999999"), attr("fill-opacity", 0.5), attr("stroke", "#777777"), attr("stroke-width", 0.5)});
   for (const auto& b : g.drawn)
     w.empty("circle", {attr("cx", sx(b.x)), attr("cy", sy(b.y)), attr("r", room * std::sqrt(b.weight / g.max_weight))});
+  w.close();
+}
+
+void draw_bands(SvgWriter& w, const XYChart& chart, const Box& plot, const Scale& sx) {
+  if (chart.bands.empty()) return;
+  w.open("g", {attr("fill", band_colour), attr("stroke", "none")});
+  for (const auto& [from, to] : chart.bands) {
+    const double x0 = std::max(plot.left, sx(from)), x1 = std::min(plot.right(), sx(to));
+    if (x1 > x0) w.empty("rect", {attr("x", x0), attr("y", plot.top), attr("width", x1 - x0), attr("height", plot.height)});
+  }
   w.close();
 }
 
@@ -221,6 +242,7 @@ std::string svg(const XYChart& chart, Size size) {
   draw_x_grid(w, plot, sx, tx);
   draw_y_grid(w, plot, sy, ty);
   open_clip(w, plot);
+  draw_bands(w, chart, plot, sx);
   draw_bubbles(w, grid, sx, sy);
   draw_reference_lines(w, chart, plot, sy);
   draw_series(w, chart, sx, sy);

@@ -23,12 +23,19 @@ struct ResponseTableRequest {
   operability::LimitOptions options;     ///< the spectrum (shape, gamma, period kind)
   std::size_t check_points = 4;
   int threads = 0;
+  /// A berthed ship (vessel.berth set): the length of each time-domain run of its grid [h]
+  /// (docs/mooring.md, "A moored vessel in a study"); the grid is the table's.
+  double moored_duration_h = 1.0;
 };
 
 struct ResponseTableRun {
   operability::ResponseTable table;
   operability::TableProvenance provenance;
 };
+
+/// The content digest (core/content_digest.hpp) of what a vessel's responses are computed from:
+/// its folder, RAO file or database files, and its berth file when it has one.
+[[nodiscard]] std::string vessel_digest(const VesselSpec& vessel);
 
 /// InputError for the vessel's and the criteria's files as their readers say, and for grids the
 /// table refuses (response_table.hpp).

@@ -203,3 +203,18 @@ add_test(NAME cli.response_table_dsv80
          COMMAND sh -c "${WK} -q response-table --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${PROJECT_SOURCE_DIR}/criteria/marin-dsv-motions.toml --headings 90,180 --tz 6,8 --hs 1,2 --out ${CLI_OUT}/response_table && head -1 ${CLI_OUT}/response_table/response_table.csv && grep -c , ${CLI_OUT}/response_table/response_table.csv && grep '^criteria_names' ${CLI_OUT}/response_table/manifest.toml")
 set_tests_properties(cli.response_table_dsv80 PROPERTIES PASS_REGULAR_EXPRESSION
                      "^heading_deg,tz_s,hs_m,criterion,value,unit,stop_limit,utilisation\n49\ncriteria_names = \\[\"heave\", \"pitch\", \"roll\"")
+
+# A forecast against a small dsv-80 table (docs/forecast.md): its header, the step above the
+# table reported per step and never a go, two windows around it.
+add_test(NAME cli.forecast_dsv80
+         COMMAND sh -c "${WK} -q response-table --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${PROJECT_SOURCE_DIR}/criteria/marin-dsv-motions.toml --headings 90,180 --tz 6,8 --hs 1,2 --check-points 0 --out ${CLI_OUT}/forecast_table && ${WK} -q forecast --forecast ${PROJECT_SOURCE_DIR}/tests/forecast/data/head_seas_6h.csv --wind-column wind_speed_m_s --table ${CLI_OUT}/forecast_table --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --criteria ${PROJECT_SOURCE_DIR}/criteria/marin-dsv-motions.toml --vessel-heading-deg 0 --alpha 0.9 --out ${CLI_OUT}/forecast && head -1 ${CLI_OUT}/forecast/forecast_operability.csv && grep -o 'outside-table,Hs 2.50 m above the table.s largest 2 m' ${CLI_OUT}/forecast/forecast_operability.csv && cut -d, -f1-5 ${CLI_OUT}/forecast/forecast_windows.csv && grep -c workable.window ${CLI_OUT}/forecast/forecast_timeline.svg")
+set_tests_properties(cli.forecast_dsv80 PROPERTIES PASS_REGULAR_EXPRESSION
+                     "^time_utc,lead_h,hs_m,tz_s,relative_heading_deg,alpha,heave_m,heave_utilisation,[^\n]*,governing,max_utilisation,decision,reason\noutside-table,Hs 2.50 m above the table.s largest 2 m\nwindow,start_utc,end_utc,length_h,steps\n1,2000-01-01 00:00,2000-01-01 02:00,2,2\n2,2000-01-01 03:00,2000-01-01 06:00,3,3\n1\n$")
+
+# A berthed ship's response table (docs/response_table.md): dsv-80 at its quay, every criterion
+# from time-domain runs on the table's grid (2 periods x 2 heights, 0.2 h runs), and the manifest
+# holding the berth's digest beside the vessel's.
+add_test(NAME cli.response_table_berthed
+         COMMAND sh -c "${WK} -q response-table --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-container.toml --headings 150 --tz 5,7 --hs 0.5,1 --check-points 0 --moored-duration-h 0.2 --out ${CLI_OUT}/response_table_berthed && grep -c , ${CLI_OUT}/response_table_berthed/response_table.csv && grep '^vessel_digest' ${CLI_OUT}/response_table_berthed/manifest.toml && grep -c 'moored grid' ${CLI_OUT}/response_table_berthed/manifest.toml")
+set_tests_properties(cli.response_table_berthed PROPERTIES PASS_REGULAR_EXPRESSION
+                     "^25\nvessel_digest = \"[0-9a-f]+\\+[0-9a-f]+\"\n[1-9]")

@@ -116,6 +116,20 @@ TEST(SeriesReader, Nora3SouthernNorthSea2000Has8784HourlyRowsWithoutGaps) {
   EXPECT_DOUBLE_EQ(*s.tp_s[1], 3.91);
 }
 
+TEST(SeriesReader, Nora3WindSpeedAndDirectionAreReadWhenNamed) {
+  WORKABILITY_REQUIRE_SHARED(nora3);
+  SeriesReadOptions o = csv_options("hs", "", "tp");
+  o.columns.wind_speed = "wind_speed_10m";
+  o.columns.wind_direction = "wind_direction_10m";
+  const TimeSeries s = read_csv_series((test::shared_data() / nora3).string(), o);
+  // The file's first two rows: 8.27 m/s from 232.1 deg, 7.99 m/s from 236.0 deg.
+  EXPECT_DOUBLE_EQ(*s.wind_speed_m_s[0], 8.27);
+  EXPECT_DOUBLE_EQ(*s.wind_direction_deg[0], 232.1);
+  EXPECT_DOUBLE_EQ(*s.wind_direction_deg[1], 236.0);
+  // Not named: not read.
+  EXPECT_TRUE(read_csv_series((test::shared_data() / nora3).string(), csv_options("hs", "", "tp")).wind_direction_deg.empty());
+}
+
 TEST(SeriesReader, Era5SouthChinaSeaHas96432HourlyRowsWithoutGaps) {
   WORKABILITY_REQUIRE_SHARED(era5);
   SeriesReadOptions o = csv_options("swh", "", "pp1d");

@@ -208,6 +208,7 @@ TEST(CsvPrecision, EngineeringPrecisionFollowsTheColumnsUnit) {
   EXPECT_EQ(engineering_decimals("mean_interruptions"), 2);
   EXPECT_EQ(engineering_decimals("probability_not_exceeded"), -6);
   EXPECT_EQ(engineering_decimals("unresolved_tail_probability"), -6);
+  EXPECT_EQ(engineering_decimals("vertical_acceleration_m_s2"), 3);
   EXPECT_EQ(engineering_decimals("label"), std::nullopt);
 
   csv::Writer w({"workability_pct", "limiting_hs_m", "p90_h", "probability_not_exceeded", "p90_cost", "other"},

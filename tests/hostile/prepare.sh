@@ -21,3 +21,11 @@ add_after() {
   grep -qE "$2" "$1" || { echo "add_after: no line $2 in $1"; return 1; }
   sed -i -E "0,/$2/s##&\n$3#" "$1"
 }
+
+# forecast_inputs: a small response table of dsv-80 (table/, on dsv-80's motion criteria:
+# 90 and 180 deg, Tz 6 and 8 s, Hs 1 and 2 m) and a 4 h forecast f.csv in head seas for a vessel heading north.
+forecast_inputs() {
+  "$W" -q response-table --vessel "$ROOT/vessels/dsv-80" --criteria "$ROOT/criteria/marin-dsv-motions.toml" --headings 90,180 \
+    --tz 6,8 --hs 1,2 --check-points 0 --out table || return 1
+  printf 'time,hs_m,tp_s,wave_from_deg\n2000-01-01 00:00,1.0,9,0\n2000-01-01 01:00,1.5,9,0\n2000-01-01 02:00,1.2,9,0\n2000-01-01 03:00,1.1,9,0\n' > f.csv
+}

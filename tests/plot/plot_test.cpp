@@ -518,3 +518,29 @@ TEST(XYChart, SeriesMayShareAColourAndDifferInStyle) {
   EXPECT_GE(count, 4u) << "two lines and two legend swatches in the one colour";
   EXPECT_EQ(svg.find("stroke=\"" + workability::plot::series_colour(0) + "\""), std::string::npos);
 }
+
+TEST(XYChart, BandsShadeTheirSpansOfXInProportionAndAreInTheLegend) {
+  XYChart c;
+  c.x = {"hours [h]", 0.0, 10.0};
+  c.y = {"utilisation [-]", 0.0, 2.0};
+  c.series.push_back({"heave", {0, 5, 10}, {0.5, 1.5, 0.5}, LineStyle::line, std::nullopt});
+  c.bands = {{2.0, 4.0}, {6.0, 7.0}};
+  c.band_label = "workable window";
+  const std::string s = svg(c);
+  expect_well_formed(s);
+  EXPECT_TRUE(contains(s, ">workable window</text>"));
+  const auto g = s.find("<g fill=\"#cdeee3\"");
+  ASSERT_NE(g, std::string::npos);
+  const std::string group = s.substr(g, s.find("</g>", g) - g);
+  const std::regex rect("<rect x=\"([0-9.]+)\" y=\"[0-9.]+\" width=\"([0-9.]+)\"");
+  std::vector<double> x, width;
+  for (auto it = std::sregex_iterator(group.begin(), group.end(), rect); it != std::sregex_iterator(); ++it) {
+    x.push_back(std::stod((*it)[1]));
+    width.push_back(std::stod((*it)[2]));
+  }
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(width[0] / width[1], 2.0, 1e-3);  // 2 h against 1 h
+  EXPECT_NEAR((x[1] - x[0]) / width[1], 4.0, 1e-3);  // from 2 h to 6 h
+  c.bands = {{3.0, 3.0}};
+  EXPECT_THROW((void)svg(c), std::invalid_argument);
+}

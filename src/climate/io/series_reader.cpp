@@ -52,22 +52,24 @@ namespace {
 struct Records {
   std::vector<std::int64_t> time_s;
   std::vector<std::size_t> line;
-  // In the order hs, tz, tp, direction, wind_speed; a column not read stays empty.
-  std::array<Column, 5> values;
-  std::array<bool, 5> read{};
+  // In the order hs, tz, tp, direction, wind_speed, wind_direction; a column not read stays empty.
+  std::array<Column, 6> values;
+  std::array<bool, 6> read{};
 };
 
-constexpr std::array<const char*, 5> variable_names{"Hs", "Tz", "Tp", "direction", "wind speed"};
+constexpr std::array<const char*, 6> variable_names{"Hs", "Tz", "Tp", "direction", "wind speed", "wind direction"};
 
-std::array<std::string, 5> names_of(const SeriesColumns& c) { return {c.hs, c.tz, c.tp, c.direction, c.wind_speed}; }
+std::array<std::string, 6> names_of(const SeriesColumns& c) {
+  return {c.hs, c.tz, c.tp, c.direction, c.wind_speed, c.wind_direction};
+}
 
 // Physical range check of one value, so that a unit slip or a foreign sentinel (-999) is an
 // error naming the line rather than a silent statistic.
 void check_range(const std::string& path, std::size_t line, const std::string& column, std::size_t variable, double v) {
   const bool ok = variable == 0   ? v >= 0.0 && v < 40.0
                   : variable <= 2 ? v > 0.0 && v < 60.0
-                  : variable == 3 ? v >= 0.0 && v <= 360.0
-                                  : v >= 0.0 && v < 150.0;
+                  : variable == 3 || variable == 5 ? v >= 0.0 && v <= 360.0
+                                                   : v >= 0.0 && v < 150.0;
   if (!ok)
     throw InputError(path, fmt::format("line {}, column {}", line, column),
                      fmt::format("{} = {} is outside the physical range of {} (a unit slip or an unknown missing-value code?)",
@@ -117,8 +119,8 @@ TimeSeries build_grid(const std::string& path, Records& r, const SeriesReadOptio
                                  "dates and the time step", r.time_s.size(), format_utc(r.time_s.front()),
                                  format_utc(r.time_s.back()), static_cast<double>(step) / 3600.0, slots, slots - r.time_s.size()));
   s.absent_records = slots - r.time_s.size();
-  std::array<Column*, 5> out{&s.hs_m, &s.tz_s, &s.tp_s, &s.direction_deg, &s.wind_speed_m_s};
-  for (std::size_t v = 0; v < 5; ++v)
+  std::array<Column*, 6> out{&s.hs_m, &s.tz_s, &s.tp_s, &s.direction_deg, &s.wind_speed_m_s, &s.wind_direction_deg};
+  for (std::size_t v = 0; v < 6; ++v)
     if (r.read[v]) out[v]->assign(slots, std::nullopt);
   for (std::size_t i = 0; i < r.time_s.size(); ++i) {
     const std::int64_t offset = r.time_s[i] - s.start_s;
@@ -128,7 +130,7 @@ TimeSeries build_grid(const std::string& path, Records& r, const SeriesReadOptio
                                    "clean the file)", format_utc(r.time_s[i]), static_cast<double>(step) / 3600.0,
                                    format_utc(s.start_s)));
     const auto slot = static_cast<std::size_t>(offset / step);
-    for (std::size_t v = 0; v < 5; ++v)
+    for (std::size_t v = 0; v < 6; ++v)
       if (r.read[v]) (*out[v])[slot] = r.values[v][i];
   }
   const auto with_hs = std::count_if(s.hs_m.begin(), s.hs_m.end(), [](const auto& v) { return v.has_value(); });
@@ -152,7 +154,7 @@ std::vector<std::string> split_whitespace(const std::string& line) {
 SeriesManifest read_series_manifest(const std::string& path) {
   const auto toml = TomlTable::read_file(path);
   toml.check_keys({"file", "format", "time_step_h", "time_column", "hs_column", "tz_column", "tp_column", "direction_column",
-                   "wind_column"});
+                   "wind_column", "wind_direction_column"});
   SeriesManifest m;
   m.file = toml.resolve(toml.string("file"));
   m.format = parse_series_format(toml.optional_string("format").value_or("csv"), path, "field " + toml.field("format"));
@@ -166,6 +168,7 @@ SeriesManifest read_series_manifest(const std::string& path) {
   set("tp_column", m.columns.tp);
   set("direction_column", m.columns.direction);
   set("wind_column", m.columns.wind_speed);
+  set("wind_direction_column", m.columns.wind_direction);
   if (m.columns.hs.empty()) throw InputError(path, toml.field("hs_column"), "missing: name the Hs column of the data file");
   if (auto dt = toml.optional_number("time_step_h")) {
     if (!(*dt > 0.0)) throw InputError(path, toml.field("time_step_h"), "must be > 0 hours");
@@ -182,8 +185,8 @@ TimeSeries read_ndbc(const std::string& path, const SeriesReadOptions& options) 
   std::size_t line_no = 0;
   std::vector<std::string> header;
   std::optional<std::size_t> c_year, c_month, c_day, c_hour, c_minute;
-  std::array<std::optional<std::size_t>, 5> c_value;
-  std::array<std::optional<double>, 5> sentinel;
+  std::array<std::optional<std::size_t>, 6> c_value;
+  std::array<std::optional<double>, 6> sentinel;
   const auto names = names_of(columns);
   Records r;
   while (std::getline(in, text)) {
@@ -203,7 +206,7 @@ TimeSeries read_ndbc(const std::string& path, const SeriesReadOptions& options) 
       }
       if (!c_year || !c_month || !c_day || !c_hour)
         throw InputError(path, "line 1", "not an NDBC standard meteorological header: expected columns YY (or YYYY), MM, DD, hh");
-      for (std::size_t v = 0; v < 5; ++v) {
+      for (std::size_t v = 0; v < 6; ++v) {
         if (names[v].empty()) continue;
         for (std::size_t j = 0; j < header.size(); ++j)
           if (header[j] == names[v]) c_value[v] = j;
@@ -237,7 +240,7 @@ TimeSeries read_ndbc(const std::string& path, const SeriesReadOptions& options) 
       throw InputError(path, fmt::format("line {}", line_no), fmt::format("impossible date {}-{}-{} {}:{}", year, month, day, hour, minute));
     r.time_s.push_back(utc_seconds(year, static_cast<unsigned>(month), static_cast<unsigned>(day), hour, minute, 0));
     r.line.push_back(line_no);
-    for (std::size_t v = 0; v < 5; ++v) {
+    for (std::size_t v = 0; v < 6; ++v) {
       if (!c_value[v]) continue;
       const std::size_t j = *c_value[v];
       const auto x = csv::to_number(cells[j]);
@@ -263,9 +266,9 @@ TimeSeries read_csv_series(const std::string& path, const SeriesReadOptions& opt
   const auto table = csv::read_file(path);
   const std::size_t c_time = table.column(columns.time);
   const auto names = names_of(columns);
-  std::array<std::optional<std::size_t>, 5> c_value;
+  std::array<std::optional<std::size_t>, 6> c_value;
   Records r;
-  for (std::size_t v = 0; v < 5; ++v)
+  for (std::size_t v = 0; v < 6; ++v)
     if (!names[v].empty()) {
       c_value[v] = table.column(names[v]);
       r.read[v] = true;
@@ -279,7 +282,7 @@ TimeSeries read_csv_series(const std::string& path, const SeriesReadOptions& opt
                        "expected a UTC time YYYY-MM-DD hh:mm[:ss], got '" + t + "'");
     r.time_s.push_back(*time);
     r.line.push_back(row.line);
-    for (std::size_t v = 0; v < 5; ++v) {
+    for (std::size_t v = 0; v < 6; ++v) {
       if (!c_value[v]) continue;
       const std::string& cell = table.text(row, *c_value[v]);
       // An empty cell or NaN is a missing value (counted in the gap report); any other text is an error.

@@ -30,10 +30,11 @@ struct SeriesColumns {
   std::string tp;
   std::string direction;
   std::string wind_speed;
+  std::string wind_direction;  ///< coming from, deg true
 };
 
 /// NDBC's names: WVHT (Hs), APD (average period, taken as Tz), DPD (dominant period, Tp),
-/// MWD (wave direction), WSPD (wind speed).
+/// MWD (wave direction), WSPD (wind speed); the wind direction (WDIR) only when named.
 [[nodiscard]] SeriesColumns ndbc_columns();
 
 /// The most time steps a series may span (first to last record): 10 million, about 1100 years

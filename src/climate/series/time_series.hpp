@@ -30,6 +30,7 @@ struct TimeSeries {
   Column tp_s;                 ///< peak period [s]; empty when not read
   Column direction_deg;        ///< mean wave direction, coming from, deg true; may be empty
   Column wind_speed_m_s;       ///< wind speed [m/s]; may be empty
+  Column wind_direction_deg;   ///< wind direction, coming from, deg true; may be empty
 
   [[nodiscard]] std::size_t size() const { return hs_m.size(); }
   [[nodiscard]] double time_step_h() const { return static_cast<double>(step_s) / 3600.0; }

@@ -1,0 +1,92 @@
+// workability forecast-check --series FILE [column options] --table TABLE [--vessel ... --criteria FILE]
+//                            (--vessel-heading-deg D | --relative-heading-deg B) --t-pop-h H
+//                            [--alphas 0.6,0.7,0.8,0.9,1] [--error-sigma-0 S0 --error-sigma-per-day S1]
+//                            [--realisations N] [--seed S] [--threads N] --out OUT
+// A hindcast replayed as if it were forecasts (docs/forecast.md, "Checking alpha"):
+// OUT/forecast_check.csv.
+#include <fmt/format.h>
+
+#include "cli/command.hpp"
+#include "cli/forecast_series_options.hpp"
+#include "core/csv.hpp"
+#include "core/error.hpp"
+#include "core/output_folder.hpp"
+#include "forecast/forecast_files.hpp"
+#include "forecast/forecast_run.hpp"
+
+namespace {
+
+struct CheckOptions {
+  workability::cli::ForecastSeriesOptions series;
+  std::string table, vessel, criteria, berth;
+  std::optional<double> vessel_heading_deg, relative_heading_deg;
+  double t_pop_h = 0.0;
+  std::string alphas = "0.6,0.7,0.8,0.9,1";
+  double sigma_0 = 0.0, sigma_per_day = 0.0;
+  std::size_t realisations = 20;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string out;
+};
+
+void run_check(const CheckOptions& o, const workability::Progress& progress) {
+  using namespace workability;
+  climate::series::SeriesFormat format{};
+  climate::series::SeriesReadOptions read;
+  cli::resolve_forecast_series(o.series, format, read);
+  const operability::StoredTable stored = operability::read_response_table(o.table);
+  std::vector<std::string> notes;
+  std::optional<study::VesselSpec> vessel;
+  if (!o.vessel.empty()) {
+    vessel = study::VesselSpec{};
+    vessel->path = vessel->name = o.vessel;
+    vessel->berth = o.berth;
+  }
+  forecast::check_table_inputs(stored, vessel, o.criteria.empty() ? std::nullopt : std::optional<std::string>(o.criteria), notes);
+  const auto series = format == climate::series::SeriesFormat::ndbc ? climate::series::read_ndbc(o.series.file, read)
+                                                                    : climate::series::read_csv_series(o.series.file, read);
+  const auto states = forecast::forecast_sea_states(series, 0, 0, climate::series::max_series_slots);
+  forecast::VesselHeading heading{o.vessel_heading_deg, o.relative_heading_deg};
+  forecast::ForecastErrorModel error{o.sigma_0, o.sigma_per_day, o.realisations, o.seed};
+  const std::vector<double> alphas = csv::parse_number_list(o.alphas, "--alphas");
+  progress.say(fmt::format("forecast-check: {} steps of {}, T_POP {:g} h, {} alphas ...", states.size(), o.series.file, o.t_pop_h,
+                           alphas.size()));
+  const forecast::ForecastCheck check = forecast::hindcast_check(stored.table, states, series.step_s, heading, o.t_pop_h, alphas, error, o.threads);
+  OutputFolder out(o.out);
+  out.add("forecast_check.csv", forecast::format_check_csv(check, o.t_pop_h, error));
+  for (const auto& n : notes) out.note(n);
+  for (const auto& n : check.notes) out.note(n);
+  out.commit();
+  progress.say(fmt::format("forecast-check: {} issue times judged; written to {}/forecast_check.csv", check.issue_times, o.out));
+}
+
+const bool registered = workability::cli::register_command(
+    "forecast-check", "A hindcast replayed as forecasts: how often a go is followed by a limit exceedance, per alpha",
+    [](CLI::App& sub, const workability::cli::GlobalOptions& globals) -> std::function<void()> {
+      auto o = std::make_shared<CheckOptions>();
+      workability::cli::add_forecast_series_options(sub, o->series, "--series", "Hindcast time series");
+      sub.add_option("--table", o->table, "Response-table folder (from workability response-table)")->required();
+      sub.add_option("--vessel", o->vessel, "The vessel folder the table must have been built for (checked)");
+      sub.add_option("--berth", o->berth, "... and the berth file of a berthed ship's table (checked with the vessel)");
+      sub.add_option("--criteria", o->criteria, "The criteria file the table must have been built from (checked)");
+      auto* heading = sub.add_option("--vessel-heading-deg", o->vessel_heading_deg, "The vessel's heading, deg true (compass)");
+      auto* relative = sub.add_option("--relative-heading-deg", o->relative_heading_deg, "... or a fixed relative wave heading");
+      heading->excludes(relative);
+      sub.add_option("--t-pop-h", o->t_pop_h, "The planned operation period T_POP [h]")->required()->check(workability::cli::number_at_least(0.0));
+      sub.add_option("--alphas", o->alphas, "Alpha factors to compare (default 0.6,0.7,0.8,0.9,1)");
+      sub.add_option("--error-sigma-0", o->sigma_0, "Forecast error: sd of ln(Hs_forecast/Hs) at lead time 0 (default 0: perfect)")
+          ->check(workability::cli::number_at_least(0.0));
+      sub.add_option("--error-sigma-per-day", o->sigma_per_day, "... its growth per day of lead time (default 0)")
+          ->check(workability::cli::number_at_least(0.0));
+      sub.add_option("--realisations", o->realisations, "Forecasts drawn per issue time with an error model (default 20, at most 1000)");
+      sub.add_option("--seed", o->seed, "Random seed (default 1)");
+      workability::cli::add_threads_option(sub, o->threads, "Threads");
+      sub.add_option("--out", o->out, "Output folder")->required();
+      return [o, &globals] {
+        if (!o->vessel_heading_deg && !o->relative_heading_deg)
+          throw workability::InputError("--vessel-heading-deg", "", "give the vessel's heading (deg true) or --relative-heading-deg");
+        run_check(*o, globals.progress());
+      };
+    });
+
+}  // namespace
