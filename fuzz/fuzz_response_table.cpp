@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   wf::expect_value_or_input_error([&] {
     const operability::StoredTable t = operability::read_response_table(dir.string());
     std::vector<forecast::ForecastSeaState> sea;
-    for (int i = 0; i < 4; ++i) sea.push_back({i * 3600, 0.5 + i, 8.0, 6.0, 45.0 * i, std::nullopt, std::nullopt, std::nullopt});
+    for (int i = 0; i < 4; ++i) sea.push_back({i * 3600, 0.5 + i, 8.0, 6.0, 45.0 * i, std::nullopt, std::nullopt, std::nullopt, std::string()});
     forecast::ForecastSettings settings;
     settings.heading.heading_deg_true = 0.0;
     const auto run = forecast::forecast_operability(t.table, sea, 3600, settings);

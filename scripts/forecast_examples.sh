@@ -34,9 +34,9 @@ echo "dsv-80 forecast written to $d/forecast (forecast_operability.csv, forecast
 b="$out/forecast-berth"
 mkdir -p "$b"
 "$W" response-table --vessel "$root/vessels/container-294" --berth "$root/berths/container-nylon.toml" \
-  --criteria "$root/criteria/sea21-container-lines.toml" --headings 150 --tz 3:1:10 --hs 0.5:0.5:3 --check-points 2 \
+  --criteria "$root/criteria/sea21-container-lines.toml" --headings 120,150,180 --tz 3:1:10 --hs 0.5:0.5:3 --check-points 2 \
   --out "$b/table"
 "$W" forecast --forecast "$nora3" "${cols[@]}" --start "2000-10-11 00:00" --hours 48 --table "$b/table" \
   --vessel "$root/vessels/container-294" --berth "$root/berths/container-nylon.toml" \
-  --criteria "$root/criteria/sea21-container-lines.toml" --site-depth 15.2 --offshore-depth 35 --shoreward-deg 225 --relative-heading-deg 150 --out "$b/forecast"
+  --criteria "$root/criteria/sea21-container-lines.toml" --site-depth 15.2 --offshore-depth 35 --shoreward-deg 225 --vessel-heading-deg 15 --out "$b/forecast"
 echo "berthed-ship forecast written to $b/forecast"

@@ -22,7 +22,8 @@ struct ForecastOptions {
   workability::cli::ForecastSeriesOptions series;
   std::string start, issue_time;
   std::optional<double> hours;
-  std::string table, vessel, raos, wamit, criteria, berth;
+  std::string table;
+  workability::cli::TableInputOptions inputs;
   std::optional<double> vessel_heading_deg, relative_heading_deg, alpha;
   std::string alpha_table, operation, out;
   std::string precision = "engineering";
@@ -47,17 +48,8 @@ void run_forecast_command(const ForecastOptions& o, const workability::Progress&
   if (!o.start.empty()) r.start_s = utc_option(o.start, "--start");
   if (!o.issue_time.empty()) r.settings.issue_time_s = utc_option(o.issue_time, "--issue-time");
   r.hours = o.hours;
-  if (!o.vessel.empty() || !o.raos.empty() || !o.wamit.empty()) {
-    study::VesselSpec v;
-    v.source = !o.vessel.empty() ? study::VesselSource::vessel_folder
-               : !o.raos.empty() ? study::VesselSource::raos_csv
-                                 : study::VesselSource::wamit;
-    v.path = !o.vessel.empty() ? o.vessel : (!o.raos.empty() ? o.raos : o.wamit);
-    v.name = v.path;
-    v.berth = o.berth;
-    r.vessel = v;
-  }
-  if (!o.criteria.empty()) r.criteria_file = o.criteria;
+  r.vessel = cli::table_vessel(o.inputs);
+  if (!o.inputs.criteria.empty()) r.criteria_file = o.inputs.criteria;
   r.settings.heading.heading_deg_true = o.vessel_heading_deg;
   r.settings.heading.relative_deg = o.relative_heading_deg;
   r.settings.alpha = !o.alpha_table.empty() ? forecast::read_alpha_table(o.alpha_table) : forecast::constant_alpha(o.alpha.value_or(1.0));
@@ -96,13 +88,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--hours", o->hours, "... for this many hours (default: to its end)")->check(workability::cli::number_at_least(0.0));
       sub.add_option("--issue-time", o->issue_time, "The forecast's issue time, the origin of lead times (default: the first step)");
       sub.add_option("--table", o->table, "Response-table folder (from workability response-table)")->required();
-      auto* vessel = sub.add_option("--vessel", o->vessel, "The vessel folder the table must have been built for (checked)");
-      auto* raos = sub.add_option("--raos", o->raos, "... or its RAO file");
-      auto* wamit = sub.add_option("--wamit", o->wamit, "... or its WAMIT case");
-      vessel->excludes(raos)->excludes(wamit);
-      raos->excludes(wamit);
-      sub.add_option("--berth", o->berth, "... and the berth file of a berthed ship's table (checked with the vessel)");
-      sub.add_option("--criteria", o->criteria, "The criteria file the table must have been built from (checked)");
+      workability::cli::add_table_input_options(sub, o->inputs);
       auto* heading = sub.add_option("--vessel-heading-deg", o->vessel_heading_deg, "The vessel's heading, deg true (compass)");
       auto* relative = sub.add_option("--relative-heading-deg", o->relative_heading_deg,
                                       "... or a fixed wave heading relative to the vessel (180 head seas)");

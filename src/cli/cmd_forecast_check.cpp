@@ -18,7 +18,8 @@ namespace {
 
 struct CheckOptions {
   workability::cli::ForecastSeriesOptions series;
-  std::string table, vessel, criteria, berth;
+  std::string table;
+  workability::cli::TableInputOptions inputs;
   std::optional<double> vessel_heading_deg, relative_heading_deg;
   double t_pop_h = 0.0;
   std::string alphas = "0.6,0.7,0.8,0.9,1";
@@ -31,33 +32,23 @@ struct CheckOptions {
 
 void run_check(const CheckOptions& o, const workability::Progress& progress) {
   using namespace workability;
-  climate::series::SeriesFormat format{};
-  climate::series::SeriesReadOptions read;
-  cli::resolve_forecast_series(o.series, format, read);
-  const operability::StoredTable stored = operability::read_response_table(o.table);
-  std::vector<std::string> notes;
-  std::optional<study::VesselSpec> vessel;
-  if (!o.vessel.empty()) {
-    vessel = study::VesselSpec{};
-    vessel->path = vessel->name = o.vessel;
-    vessel->berth = o.berth;
-  }
-  forecast::check_table_inputs(stored, vessel, o.criteria.empty() ? std::nullopt : std::optional<std::string>(o.criteria), notes);
-  const auto series = format == climate::series::SeriesFormat::ndbc ? climate::series::read_ndbc(o.series.file, read)
-                                                                    : climate::series::read_csv_series(o.series.file, read);
-  const auto states = forecast::forecast_sea_states(series, 0, 0, climate::series::max_series_slots);
-  forecast::VesselHeading heading{o.vessel_heading_deg, o.relative_heading_deg};
-  forecast::ForecastErrorModel error{o.sigma_0, o.sigma_per_day, o.realisations, o.seed};
-  const std::vector<double> alphas = csv::parse_number_list(o.alphas, "--alphas");
-  progress.say(fmt::format("forecast-check: {} steps of {}, T_POP {:g} h, {} alphas ...", states.size(), o.series.file, o.t_pop_h,
-                           alphas.size()));
-  const forecast::ForecastCheck check = forecast::hindcast_check(stored.table, states, series.step_s, heading, o.t_pop_h, alphas, error, o.threads);
+  forecast::ForecastCheckRequest r;
+  r.table_folder = o.table;
+  r.vessel = cli::table_vessel(o.inputs);
+  if (!o.inputs.criteria.empty()) r.criteria_file = o.inputs.criteria;
+  r.series_file = o.series.file;
+  cli::resolve_forecast_series(o.series, r.format, r.read);
+  r.heading = {o.vessel_heading_deg, o.relative_heading_deg};
+  r.t_pop_h = o.t_pop_h;
+  r.alphas = csv::parse_number_list(o.alphas, "--alphas");
+  r.error = {o.sigma_0, o.sigma_per_day, o.realisations, o.seed};
+  r.threads = o.threads;
+  const forecast::ForecastCheckOutput result = forecast::run_forecast_check(r, progress);
   OutputFolder out(o.out);
-  out.add("forecast_check.csv", forecast::format_check_csv(check, o.t_pop_h, error));
-  for (const auto& n : notes) out.note(n);
-  for (const auto& n : check.notes) out.note(n);
+  out.add("forecast_check.csv", forecast::format_check_csv(result.check, o.t_pop_h, r.error));
+  for (const auto& n : result.notes) out.note(n);
   out.commit();
-  progress.say(fmt::format("forecast-check: {} issue times judged; written to {}/forecast_check.csv", check.issue_times, o.out));
+  progress.say(fmt::format("forecast-check: {} issue times judged; written to {}/forecast_check.csv", result.check.issue_times, o.out));
 }
 
 const bool registered = workability::cli::register_command(
@@ -66,9 +57,7 @@ const bool registered = workability::cli::register_command(
       auto o = std::make_shared<CheckOptions>();
       workability::cli::add_forecast_series_options(sub, o->series, "--series", "Hindcast time series");
       sub.add_option("--table", o->table, "Response-table folder (from workability response-table)")->required();
-      sub.add_option("--vessel", o->vessel, "The vessel folder the table must have been built for (checked)");
-      sub.add_option("--berth", o->berth, "... and the berth file of a berthed ship's table (checked with the vessel)");
-      sub.add_option("--criteria", o->criteria, "The criteria file the table must have been built from (checked)");
+      workability::cli::add_table_input_options(sub, o->inputs);
       auto* heading = sub.add_option("--vessel-heading-deg", o->vessel_heading_deg, "The vessel's heading, deg true (compass)");
       auto* relative = sub.add_option("--relative-heading-deg", o->relative_heading_deg, "... or a fixed relative wave heading");
       heading->excludes(relative);

@@ -1,5 +1,5 @@
-// The options that say how to read a forecast or hindcast series (docs/formats/forecast.md),
-// shared by `forecast` and `forecast-check`.
+// The options shared by `forecast` and `forecast-check`: how to read a forecast or hindcast
+// series (docs/formats/forecast.md), and the vessel and criteria a table is checked against.
 #pragma once
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 
 #include "climate/io/series_reader.hpp"
 #include "core/error.hpp"
+#include "study/study_spec.hpp"
 
 namespace workability::cli {
 
@@ -58,6 +59,37 @@ inline void resolve_forecast_series(const ForecastSeriesOptions& o, climate::ser
   set(c.wind_speed, o.wind_column);
   set(c.wind_direction, o.wind_direction_column);
   if (c.hs.empty()) throw InputError("--hs-column", "", "name the Hs column of the series");
+}
+
+struct TableInputOptions {
+  std::string vessel, raos, wamit, berth, criteria;
+};
+
+inline void add_table_input_options(CLI::App& sub, TableInputOptions& o) {
+  auto* vessel = sub.add_option("--vessel", o.vessel, "The vessel folder the table must have been built for (checked)");
+  auto* raos = sub.add_option("--raos", o.raos, "... or its RAO file");
+  auto* wamit = sub.add_option("--wamit", o.wamit, "... or its WAMIT case");
+  vessel->excludes(raos)->excludes(wamit);
+  raos->excludes(wamit);
+  sub.add_option("--berth", o.berth, "... and the berth file of a berthed ship's table (checked with the vessel)");
+  sub.add_option("--criteria", o.criteria, "The criteria file the table must have been built from (checked)");
+}
+
+/// The vessel to check the table against; empty when none is named. InputError for --berth
+/// without the vessel it belongs to.
+inline std::optional<study::VesselSpec> table_vessel(const TableInputOptions& o) {
+  if (o.vessel.empty() && o.raos.empty() && o.wamit.empty()) {
+    if (!o.berth.empty()) throw InputError("--berth", "", "a berth is checked with its ship: give --vessel (or --wamit) too");
+    return std::nullopt;
+  }
+  study::VesselSpec v;
+  v.source = !o.vessel.empty() ? study::VesselSource::vessel_folder
+             : !o.raos.empty() ? study::VesselSource::raos_csv
+                               : study::VesselSource::wamit;
+  v.path = !o.vessel.empty() ? o.vessel : (!o.raos.empty() ? o.raos : o.wamit);
+  v.name = v.path;
+  v.berth = o.berth;
+  return v;
 }
 
 }  // namespace workability::cli

@@ -10,7 +10,6 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "waves/spectrum.hpp"
-#include "workability/heading_policy.hpp"
 
 namespace workability::forecast {
 
@@ -20,17 +19,18 @@ constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 
 bool alpha_valid(double a) { return a > 0.0 && a <= 1.0; }
 
-// The waves' relative heading [rad] in 0..180 deg (port and starboard alike, as the tables are
-// built), or NaN without a direction.
-double relative_heading_rad(const VesselHeading& h, const ForecastSeaState& s) {
-  if (h.relative_deg) {
-    double beta = std::fmod(*h.relative_deg, 360.0);
-    if (beta < 0.0) beta += 360.0;
-    if (beta > 180.0) beta = 360.0 - beta;
-    return beta / rad_to_deg;
-  }
-  if (!s.wave_from_deg) return nan;
-  return operability::relative_wave_heading_rad(*s.wave_from_deg, *h.heading_deg_true);
+// The waves' relative heading [rad] (docs/conventions.md: the propagation direction from the
+// bow, 180 deg head seas), beta = psi - theta_from - 180 deg (docs/method.md, the geographic
+// heading policy), on 0..360 deg, folded onto 0..180 when `fold`; NaN without a direction.
+double relative_heading_rad(const VesselHeading& h, const ForecastSeaState& s, bool fold) {
+  double beta = 0.0;
+  if (h.relative_deg) beta = *h.relative_deg;
+  else if (s.wave_from_deg) beta = *h.heading_deg_true - *s.wave_from_deg - 180.0;
+  else return nan;
+  beta = std::fmod(beta, 360.0);
+  if (beta < 0.0) beta += 360.0;
+  if (fold && beta > 180.0) beta = 360.0 - beta;
+  return beta / rad_to_deg;
 }
 
 // Why a sea state is outside the table's grid ("" when inside).
@@ -104,7 +104,7 @@ std::vector<ForecastSeaState> forecast_sea_states(const climate::series::TimeSer
   out.reserve(last - first);
   for (std::size_t i = first; i < last; ++i)
     out.push_back({series.time_s(i), get(series.hs_m, i), get(series.tp_s, i), get(series.tz_s, i), get(series.direction_deg, i),
-                   get(series.wind_speed_m_s, i), get(series.wind_direction_deg, i), std::nullopt});
+                   get(series.wind_speed_m_s, i), get(series.wind_direction_deg, i), std::nullopt, std::string()});
   return out;
 }
 
@@ -123,11 +123,19 @@ ForecastRun forecast_operability(const operability::ResponseTable& table, const 
   run.period_kind = table.period_kind;
   run.step_s = step_s;
   const std::int64_t issue = settings.issue_time_s.value_or(sea_states.front().time_s);
-  const double last_lead_h = static_cast<double>(sea_states.back().time_s - issue) / 3600.0;
-  if (!settings.alpha.at(std::max(0.0, last_lead_h)) || !settings.alpha.at(std::max(0.0, static_cast<double>(sea_states.front().time_s - issue) / 3600.0)))
-    throw InputError(settings.alpha.source, "lead_time_h",
-                     fmt::format("the forecast's lead times reach {:g} h; the alpha table covers {:g}..{:g} h", last_lead_h,
-                                 settings.alpha.lead_time_h.front(), settings.alpha.lead_time_h.back()));
+  if (issue > sea_states.front().time_s)
+    throw InputError("--issue-time", "", fmt::format("{} is after the forecast's first step {}: a forecast is issued before the "
+                                                     "times it forecasts", climate::series::format_utc(issue),
+                                                     climate::series::format_utc(sea_states.front().time_s)));
+  for (const auto& s : sea_states) {
+    const double lead = static_cast<double>(s.time_s - issue) / 3600.0;
+    if (!settings.alpha.at(lead))
+      throw InputError(settings.alpha.source, "lead_time_h",
+                       fmt::format("the forecast's lead times reach {:g} h; the alpha table covers {:g}..{:g} h", lead,
+                                   settings.alpha.lead_time_h.front(), settings.alpha.lead_time_h.back()));
+  }
+  const bool fold = table.heading_rad.back() <= std::numbers::pi + 1e-9;
+  if (fold) run.notes.push_back("relative headings folded onto 0..180 deg, port and starboard alike, as the table's headings are");
 
   // The table's period from the forecast's: directly, or through the table's spectrum
   // (Tz/Tp of DNV-RP-C205, waves/spectrum.hpp) when the forecast gives only the other.
@@ -143,12 +151,12 @@ ForecastRun forecast_operability(const operability::ResponseTable& table, const 
                                     want_tp ? 1.0 / tz_per_tp : tz_per_tp, want_tp ? "Tz" : "Tp", waves::to_string(table.shape)));
   run.notes.push_back(fmt::format("alpha: {}", settings.alpha.source));
 
-  std::size_t outside = 0, missing = 0;
+  std::size_t outside = 0, missing = 0, calm = 0;
   for (const auto& s : sea_states) {
     StepForecast f;
     f.time_s = s.time_s;
     f.lead_h = static_cast<double>(s.time_s - issue) / 3600.0;
-    f.alpha = *settings.alpha.at(std::max(0.0, f.lead_h));
+    f.alpha = *settings.alpha.at(f.lead_h);
     f.value.assign(nc, nan);
     f.utilisation.assign(nc, nan);
     std::optional<double> period = want_tp ? s.tp_s : s.tz_s;
@@ -156,11 +164,28 @@ ForecastRun forecast_operability(const operability::ResponseTable& table, const 
       const auto other = want_tp ? s.tz_s : s.tp_s;
       if (other) period = want_tp ? *other / tz_per_tp : *other * tz_per_tp;
     }
-    const double beta = relative_heading_rad(settings.heading, s);
+    const double beta = relative_heading_rad(settings.heading, s, fold);
     f.hs_m = s.hs_m.value_or(nan);
     f.period_s = period.value_or(nan);
     f.relative_heading_deg = beta * rad_to_deg;
     f.long_wave_hs_m = s.long_wave_hs_m.value_or(nan);
+    if (!s.missing_reason.empty()) {
+      f.status = StepStatus::missing_value;
+      f.reason = s.missing_reason;
+      ++missing;
+      run.steps.push_back(std::move(f));
+      continue;
+    }
+    if (s.hs_m && *s.hs_m == 0.0) {
+      // Calm: every response of the table is proportional to the waves (or, for a berthed
+      // ship, their runs' statistics): zero, whatever the period and direction.
+      f.status = StepStatus::go;
+      f.reason = "calm (Hs 0)";
+      for (std::size_t c = 0; c < nc; ++c) f.value[c] = f.utilisation[c] = 0.0;
+      ++calm;
+      run.steps.push_back(std::move(f));
+      continue;
+    }
     if (!s.hs_m || !period || std::isnan(beta)) {
       f.status = StepStatus::missing_value;
       f.reason = !s.hs_m ? "no Hs" : !period ? (want_tp ? "no Tp" : "no Tz") : "no wave direction";
@@ -199,6 +224,7 @@ ForecastRun forecast_operability(const operability::ResponseTable& table, const 
   if (outside > 0)
     run.notes.push_back(fmt::format("{} of {} steps lie outside the table's grid: not judged, counted as no-go (nothing is "
                                     "extrapolated; see the reason column)", outside, run.steps.size()));
+  if (calm > 0) run.notes.push_back(fmt::format("{} of {} steps are calm (Hs 0): a go with every value 0", calm, run.steps.size()));
   if (missing > 0)
     run.notes.push_back(fmt::format("{} of {} steps miss a value the table needs: not judged, counted as no-go", missing,
                                     run.steps.size()));
@@ -215,7 +241,7 @@ std::vector<Window> workable_windows(const std::vector<bool>& go, std::int64_t s
     std::size_t j = i;
     while (j < go.size() && go[j]) ++j;
     const auto at = [&](std::size_t k) { return start_s + static_cast<std::int64_t>(k) * step_s; };
-    out.push_back({i, j - i, at(i), at(j)});
+    out.push_back({i, j - i, at(i), at(j), j == go.size()});
     i = j;
   }
   return out;
@@ -256,6 +282,9 @@ std::vector<StepFit> window_step_fits(const ForecastRun& run, const std::vector<
         if (run_length >= std::max<std::size_t>(needed, 1)) earliest = run.steps[k + 1 - run_length].time_s;
       }
       fit.earliest_start_s.push_back(earliest);
+      if (!earliest && w.open_end)
+        notes.push_back(fmt::format("window step '{}' does not fit in the window from {} before the forecast ends: it may "
+                                    "fit when the window goes on", step.name, climate::series::format_utc(w.start_s)));
     }
     fits.push_back(std::move(fit));
   }

@@ -52,6 +52,9 @@ struct ForecastSeaState {
   std::optional<double> wave_from_deg;   ///< mean wave direction, coming from, deg true
   std::optional<double> wind_speed_m_s, wind_from_deg;
   std::optional<double> long_wave_hs_m;  ///< the bound long wave's Hs at the site, when estimated
+  /// Why the step cannot be judged although its values are there (e.g. it could not be moved
+  /// to the site); empty: judge it.
+  std::string missing_reason;
 };
 
 /// The sea states of a forecast series, from slot `first` for `count` slots (all: count = 0).
@@ -87,7 +90,7 @@ struct StepForecast {
   double alpha = 1.0;
   std::vector<double> value;        ///< per table criterion [SI]; NaN where not available
   std::vector<double> utilisation;  ///< value / (alpha x stop limit); NaN where not available
-  int governing = -1;               ///< the criterion with the largest utilisation; -1: none
+  int governing = -1;               ///< the criterion with the largest utilisation; -1: none (or calm)
   StepStatus status = StepStatus::missing_value;
   std::string reason;               ///< why a step is not judged, or which criterion stops it
 };
@@ -102,9 +105,13 @@ struct ForecastRun {
   std::vector<std::string> notes;
 };
 
-/// Judges every step against the table. InputError when the heading is given neither or both
-/// ways, when an alpha table does not reach the forecast's longest lead time, and when the
-/// forecast has neither the table's period nor one it can be converted from.
+/// Judges every step against the table. A calm step (Hs = 0) is a go with every value 0 (every
+/// response of the table vanishes with the waves). Relative headings are folded onto 0..180 deg
+/// (port and starboard alike) when the table's headings lie within 0..180, and kept on 0..360
+/// otherwise (a berthed ship's two sides differ). InputError when the heading is given neither
+/// or both ways, when the issue time lies after the first step, when an alpha table does not
+/// reach the forecast's lead times, and when the forecast has neither the table's period nor
+/// one it can be converted from.
 [[nodiscard]] ForecastRun forecast_operability(const operability::ResponseTable& table,
                                                const std::vector<ForecastSeaState>& sea_states, std::int64_t step_s,
                                                const ForecastSettings& settings);
@@ -114,6 +121,7 @@ struct ForecastRun {
 struct Window {
   std::size_t first_step = 0, steps = 0;
   std::int64_t start_s = 0, end_s = 0;
+  bool open_end = false;  ///< it reaches the forecast's last step: it may go on beyond it
   [[nodiscard]] double length_h() const { return static_cast<double>(end_s - start_s) / 3600.0; }
 };
 [[nodiscard]] std::vector<Window> workable_windows(const std::vector<bool>& go, std::int64_t start_s, std::int64_t step_s);

@@ -28,12 +28,21 @@ ForecastCheck hindcast_check(const operability::ResponseTable& table, const std:
     throw InputError("--error-sigma", "", "the forecast error's standard deviations must be >= 0");
   if (error.realisations < 1 || error.realisations > max_check_realisations)
     throw InputError("--realisations", "", fmt::format("{}; give 1 to {}", error.realisations, max_check_realisations));
+  if (step_s <= 0) throw InputError("forecast-check", "time step", "must be > 0");
+  if (hindcast.size() > max_check_steps)
+    throw InputError("forecast-check", "steps", fmt::format("{} steps; a hindcast check takes at most {}", hindcast.size(), max_check_steps));
   const double step_h = static_cast<double>(step_s) / 3600.0;
   if (!(t_pop_h >= step_h) || t_pop_h > max_check_t_pop_h)
     throw InputError("--t-pop-h", "", fmt::format("{:g} h; give from one step ({:g} h) to {:g} h", t_pop_h, step_h, max_check_t_pop_h));
   const auto window = static_cast<std::size_t>(std::ceil(t_pop_h / step_h - 1e-9));
   if (window > hindcast.size())
     throw InputError("--t-pop-h", "", fmt::format("{:g} h is longer than the hindcast's {} steps", t_pop_h, hindcast.size()));
+  const std::size_t realisations = error.perfect() ? 1 : error.realisations;
+  const double lookups = static_cast<double>(hindcast.size() - window + 1) * static_cast<double>(window) * static_cast<double>(realisations);
+  if (lookups > max_check_lookups)
+    throw InputError("--realisations", "", fmt::format("{} issue times x {} steps of T_POP x {} realisations is {:.3g} look-ups, "
+                                                       "more than the {:.0e} a check may take", hindcast.size() - window + 1,
+                                                       window, realisations, lookups, max_check_lookups));
 
   // The truth: each step judged at alpha 1 (the limits themselves).
   ForecastSettings truth_settings;
@@ -43,7 +52,8 @@ ForecastCheck hindcast_check(const operability::ResponseTable& table, const std:
   std::vector<double> u_true(n, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t t = 0; t < n; ++t) {
     const StepForecast& s = truth.steps[t];
-    if (s.status == StepStatus::go || s.status == StepStatus::no_go) u_true[t] = s.utilisation[static_cast<std::size_t>(s.governing)];
+    if (s.status == StepStatus::go || s.status == StepStatus::no_go)
+      u_true[t] = s.governing < 0 ? 0.0 : s.utilisation[static_cast<std::size_t>(s.governing)];  // calm: 0
   }
   const double hs_top = table.hs_m.back();
   const auto forecast_utilisation = [&](std::size_t t, double hs) {
@@ -60,7 +70,6 @@ ForecastCheck hindcast_check(const operability::ResponseTable& table, const std:
   const std::size_t chunks = std::min<std::size_t>(issues, 256);
   std::vector<std::vector<AlphaCheck>> partial(chunks, std::vector<AlphaCheck>(alphas.size()));
   std::vector<std::size_t> excluded(chunks, 0);
-  const std::size_t realisations = error.perfect() ? 1 : error.realisations;
   parallel_for(chunks, threads, [&](std::size_t chunk) {
     std::vector<AlphaCheck>& rows = partial[chunk];
     for (std::size_t i = chunk * issues / chunks; i < (chunk + 1) * issues / chunks; ++i) {
@@ -116,11 +125,14 @@ ForecastCheck hindcast_check(const operability::ResponseTable& table, const std:
                                   issues, t_pop_h, window, out.excluded));
   out.notes.push_back(error.perfect()
                           ? std::string("perfect forecast: the hindcast is its own forecast, so with alpha <= 1 no go can be "
-                                        "followed by an exceedance")
+                                        "followed by an exceedance; one realisation per issue time (they would all be the same)")
                           : fmt::format("forecast error: Hs x exp(sigma z), sigma = {:g} + {:g} per day of lead time, one z per "
                                         "forecast, {} realisations per issue time, seed {}; periods and directions without error",
                                         error.sigma_0, error.sigma_per_day, realisations, error.seed));
-  for (const auto& n2 : truth.notes) out.notes.push_back("hindcast: " + n2);
+  // What the hindcast's own steps were (folded headings, calm steps, steps outside the table);
+  // its alpha is 1 by construction, and its steps outside the table leave issue times out here.
+  for (const auto& n2 : truth.notes)
+    if (!n2.starts_with("alpha:")) out.notes.push_back("hindcast steps: " + n2.substr(0, n2.find(": not judged, counted as no-go")));
   return out;
 }
 

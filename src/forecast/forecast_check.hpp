@@ -29,10 +29,12 @@ struct ForecastErrorModel {
   [[nodiscard]] double sigma(double lead_h) const { return sigma_0 + sigma_per_day * lead_h / 24.0; }
 };
 
-/// Bounds: at most 10 million hindcast steps, 1000 realisations, 100 alphas; T_POP at most
-/// 1000 h (docs/formats/limits.md).
-inline constexpr std::size_t max_check_realisations = 1000, max_check_alphas = 100;
-inline constexpr double max_check_t_pop_h = 1000.0;
+/// Bounds (docs/formats/limits.md): at most a million hindcast steps (114 years of hours; the
+/// per-step results take about 100 bytes plus 16 a criterion, 0.2 GB at the bound with 7
+/// criteria), 1000 realisations, 100 alphas, T_POP at most 1000 h, and at most 10^10 table
+/// look-ups in all (issue times x T_POP steps x realisations: about half an hour on 2 cores).
+inline constexpr std::size_t max_check_steps = 1'000'000, max_check_realisations = 1000, max_check_alphas = 100;
+inline constexpr double max_check_t_pop_h = 1000.0, max_check_lookups = 1e10;
 
 struct AlphaCheck {
   double alpha = 1.0;
@@ -52,8 +54,10 @@ struct ForecastCheck {
 };
 
 /// The check on `hindcast` (consecutive steps of `step_s`) for an operation of `t_pop_h`
-/// hours. InputError for alphas outside 0 < alpha <= 1, sizes beyond the bounds, a negative
-/// sigma, a T_POP shorter than a step or longer than the hindcast.
+/// hours. With a perfect forecast one realisation is drawn whatever error.realisations says
+/// (they would all be the same), and the notes say so. InputError for alphas outside
+/// 0 < alpha <= 1, sizes beyond the bounds, a negative sigma, a time step not > 0, a T_POP
+/// shorter than a step or longer than the hindcast.
 [[nodiscard]] ForecastCheck hindcast_check(const operability::ResponseTable& table, const std::vector<ForecastSeaState>& hindcast,
                                            std::int64_t step_s, const VesselHeading& heading, double t_pop_h,
                                            const std::vector<double>& alphas, const ForecastErrorModel& error, int threads = 0);

@@ -55,12 +55,13 @@ std::string format_forecast_csv(const ForecastRun& run, csv::Precision precision
 }
 
 std::string format_windows_csv(const std::vector<Window>& windows, const std::vector<StepFit>& fits) {
-  std::vector<std::string> header{"window", "start_utc", "end_utc", "length_h", "steps"};
+  std::vector<std::string> header{"window", "start_utc", "end_utc", "length_h", "steps", "open_end"};
   for (const auto& f : fits) header.push_back(cell_text(f.step) + "_earliest_start_utc");
   csv::Writer w(header);
   for (std::size_t i = 0; i < windows.size(); ++i) {
     const Window& win = windows[i];
     w.cell(i + 1).cell(format_utc(win.start_s)).cell(format_utc(win.end_s)).cell(win.length_h()).cell(win.steps);
+    w.cell(win.open_end ? "yes" : "no");
     for (const auto& f : fits) w.cell(f.earliest_start_s[i] ? format_utc(*f.earliest_start_s[i]) : std::string());
     w.end_row();
   }

@@ -55,11 +55,12 @@ ForecastOutput run_forecast(const ForecastRequest& r, const Progress& progress) 
     if (!(steps >= 1.0) || std::abs(steps - std::round(steps)) > 1e-9)
       throw InputError("--hours", "", fmt::format("{:g} h is not a whole number (>= 1) of the forecast's {:g} h steps", *r.hours,
                                                   series.time_step_h()));
-    count = static_cast<std::size_t>(std::round(steps));
-    if (first + count > series.size())
+    // Compared as numbers before any conversion: a huge --hours must not wrap around.
+    if (std::round(steps) > static_cast<double>(series.size() - first))
       throw InputError("--hours", "", fmt::format("{:g} h from {} runs past the forecast's last step {}", *r.hours,
                                                   climate::series::format_utc(series.time_s(first)),
                                                   climate::series::format_utc(series.time_s(series.size() - 1))));
+    count = static_cast<std::size_t>(std::round(steps));
   }
   std::vector<ForecastSeaState> states = forecast_sea_states(series, first, count);
   if (r.site) {
@@ -67,7 +68,10 @@ ForecastOutput run_forecast(const ForecastRequest& r, const Progress& progress) 
     site.shape = stored.table.shape;
     site.gamma = stored.table.gamma;
     if (!r.harbour_file.empty()) site.harbour = waves::read_harbour_table(r.harbour_file);
-    states = at_site(states, stored.table.period_kind, site, out.notes);
+    states = at_site(states, stored.table.period_kind, site, r.forecast_file, out.notes);
+    if (r.settings.heading.relative_deg)
+      out.notes.push_back(fmt::format("the relative heading is fixed at {:g} deg: the site's refracted wave direction shapes its "
+                                      "spectrum only", *r.settings.heading.relative_deg));
   } else if (!r.harbour_file.empty()) {
     throw InputError("--harbour-table", "", "a harbour table applies at a site: give --site-depth and --offshore-depth too");
   }
@@ -81,6 +85,21 @@ ForecastOutput run_forecast(const ForecastRequest& r, const Progress& progress) 
   }
   out.title = fmt::format("{}: operability forecast from {} UTC", stored.provenance.vessel, climate::series::format_utc(states.front().time_s));
   for (const auto& n : out.run.notes) out.notes.push_back(n);
+  return out;
+}
+
+ForecastCheckOutput run_forecast_check(const ForecastCheckRequest& r, const Progress& progress) {
+  ForecastCheckOutput out;
+  const operability::StoredTable stored = operability::read_response_table(r.table_folder);
+  check_table_inputs(stored, r.vessel, r.criteria_file, out.notes);
+  const climate::series::TimeSeries series = r.format == climate::series::SeriesFormat::ndbc
+                                                 ? climate::series::read_ndbc(r.series_file, r.read)
+                                                 : climate::series::read_csv_series(r.series_file, r.read);
+  const std::vector<ForecastSeaState> states = forecast_sea_states(series, 0, 0, max_check_steps);
+  progress.say(fmt::format("forecast-check: {} steps of {}, T_POP {:g} h, {} alphas ...", states.size(), r.series_file, r.t_pop_h,
+                           r.alphas.size()));
+  out.check = hindcast_check(stored.table, states, series.step_s, r.heading, r.t_pop_h, r.alphas, r.error, r.threads);
+  for (const auto& n : out.check.notes) out.notes.push_back(n);
   return out;
 }
 

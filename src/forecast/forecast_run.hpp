@@ -10,6 +10,7 @@
 #include "climate/io/series_reader.hpp"
 #include "core/progress.hpp"
 #include "forecast/forecast.hpp"
+#include "forecast/forecast_check.hpp"
 #include "forecast/site_conditions.hpp"
 #include "study/study_spec.hpp"
 #include "workability/io/response_table_csv.hpp"
@@ -48,5 +49,27 @@ struct ForecastOutput {
 };
 
 [[nodiscard]] ForecastOutput run_forecast(const ForecastRequest& request, const Progress& progress);
+
+struct ForecastCheckRequest {
+  std::string table_folder;
+  std::optional<study::VesselSpec> vessel;
+  std::optional<std::string> criteria_file;
+  std::string series_file;
+  climate::series::SeriesFormat format = climate::series::SeriesFormat::csv;
+  climate::series::SeriesReadOptions read;
+  VesselHeading heading;
+  double t_pop_h = 0.0;
+  std::vector<double> alphas;
+  ForecastErrorModel error;
+  int threads = 0;
+};
+
+struct ForecastCheckOutput {
+  ForecastCheck check;
+  std::vector<std::string> notes;
+};
+
+/// The hindcast replayed as forecasts (forecast_check.hpp) after the table's inputs are checked.
+[[nodiscard]] ForecastCheckOutput run_forecast_check(const ForecastCheckRequest& request, const Progress& progress);
 
 }  // namespace workability::forecast

@@ -42,7 +42,7 @@ double bound_long_wave_hs(const waves::DirectionalSpectrum& s, double depth_m, d
 }
 
 std::vector<ForecastSeaState> at_site(const std::vector<ForecastSeaState>& offshore, waves::PeriodKind period_kind,
-                                      const SiteSettings& site, std::vector<std::string>& notes) {
+                                      const SiteSettings& site, const std::string& source, std::vector<std::string>& notes) {
   if (!(site.contours.offshore_depth_m > 0.0) || !(site.contours.site_depth_m > 0.0))
     throw InputError("--site-depth", "", "the offshore and site depths must be > 0 m");
   if (site.contours.site_depth_m > site.contours.offshore_depth_m)
@@ -54,11 +54,19 @@ std::vector<ForecastSeaState> at_site(const std::vector<ForecastSeaState>& offsh
   std::vector<ForecastSeaState> out;
   out.reserve(offshore.size());
   double worst_dropped = 0.0, worst_harbour = 0.0, largest_long = 0.0;
-  std::size_t moved = 0;
+  std::size_t moved = 0, unmoved = 0;
   for (const auto& s : offshore) {
     const std::optional<double> period = s.tp_s ? s.tp_s : s.tz_s;
-    if (!s.hs_m || !period || !s.wave_from_deg || !(*s.hs_m > 0.0)) {
+    if (s.hs_m && *s.hs_m == 0.0) {  // calm offshore, calm at the site
       out.push_back(s);
+      out.back().long_wave_hs_m = 0.0;
+      continue;
+    }
+    if (!s.hs_m || !period || !s.wave_from_deg) {
+      out.push_back(s);
+      out.back().missing_reason = fmt::format("cannot be moved to the site without {}",
+                                              !s.hs_m ? "an Hs" : !period ? "a period" : "a wave direction");
+      ++unmoved;
       continue;
     }
     waves::OffshoreSea sea;
@@ -69,12 +77,18 @@ std::vector<ForecastSeaState> at_site(const std::vector<ForecastSeaState>& offsh
     sea.spectrum.period_kind = s.tp_s ? waves::PeriodKind::tp : waves::PeriodKind::tz;
     sea.mean_direction_rad = (*s.wave_from_deg + 180.0) * deg;  // coming from -> travelling towards
     sea.spreading = site.spreading;
-    const waves::SiteTransformation t = waves::transform_sea_state(sea, site.contours, grid, 9.81, "forecast step");
+    const std::string where = fmt::format("{} at {}", source, climate::series::format_utc(s.time_s));
+    const waves::SiteTransformation t = waves::transform_sea_state(sea, site.contours, grid, 9.81, where);
     worst_dropped = std::max(worst_dropped, t.dropped_fraction());
     waves::DirectionalSpectrum spectrum = t.site;
     std::optional<waves::SeaStateSummary> summary = t.site_summary;
     if (site.harbour && summary) {
-      const waves::HarbourResponse h = waves::amplify(spectrum, *site.harbour);
+      waves::HarbourResponse h;
+      try {
+        h = waves::amplify(spectrum, *site.harbour);
+      } catch (const InputError& e) {
+        throw InputError(e.file(), e.where(), fmt::format("{} (the step of {})", e.problem(), where));
+      }
       worst_harbour = std::max(worst_harbour, h.outside_fraction);
       spectrum = h.spectrum;
       summary = h.summary;
@@ -102,6 +116,9 @@ std::vector<ForecastSeaState> at_site(const std::vector<ForecastSeaState>& offsh
                               "from its spectrum, judged as if of the table's {} shape (docs/forecast.md)",
                               moved, site.contours.offshore_depth_m, site.contours.site_depth_m, compass_deg(site.contours.shoreward_rad),
                               site.spreading.exponent, period_kind == waves::PeriodKind::tp ? "Tp" : "Tz", waves::to_string(site.shape)));
+  if (unmoved > 0)
+    notes.push_back(fmt::format("site: {} steps without Hs, a period or a direction could not be moved to the site: not judged",
+                                unmoved));
   notes.push_back(fmt::format("site: at most {:.1f} % of a step's energy travels offshore or turns back and does not reach the site",
                               100.0 * worst_dropped));
   if (site.harbour)

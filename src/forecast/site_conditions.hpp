@@ -37,11 +37,14 @@ struct SiteSettings {
 [[nodiscard]] double bound_long_wave_hs(const waves::DirectionalSpectrum& spectrum, double depth_m, double omega_max_rad_s,
                                         double g = 9.81);
 
-/// Each step at the site; a step missing Hs, a period or its direction stays as it is (and is
-/// reported missing later). The notes say what was assumed and the largest share of energy
-/// that did not reach the site. InputError for invalid contours or spreading, and from the
-/// harbour table when a step's energy lies outside it.
+/// Each step at the site. A step missing Hs, a period or its direction cannot be moved there:
+/// it keeps its values but gets a missing_reason, so it is never judged with its offshore
+/// values; a calm step stays calm. The notes say what was assumed, how many steps could not be
+/// moved and the largest share of energy that did not reach the site. InputError naming
+/// `source` and the step's time for a step whose spectrum cannot be built, for invalid contours
+/// or spreading, and from the harbour table when a step's energy lies outside it.
 [[nodiscard]] std::vector<ForecastSeaState> at_site(const std::vector<ForecastSeaState>& offshore, waves::PeriodKind period_kind,
-                                                    const SiteSettings& site, std::vector<std::string>& notes);
+                                                    const SiteSettings& site, const std::string& source,
+                                                    std::vector<std::string>& notes);
 
 }  // namespace workability::forecast

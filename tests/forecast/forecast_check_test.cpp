@@ -9,6 +9,8 @@
 #include "forecast/forecast_check.hpp"
 #include "forecast/site_conditions.hpp"
 #include "mooring/long_waves.hpp"
+#include "waves/dispersion.hpp"
+#include "waves/statistics.hpp"
 #include "waves/site_transformation.hpp"
 
 namespace wk = workability;
@@ -62,17 +64,18 @@ double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 
 TEST(ForecastCheck, APerfectForecastNeverLeadsToAnExceedanceAndGoesWhereTheWindowIsWithinAlpha) {
   // Roll utilisation in beam seas = 2 Hs / 5 = 0.4 Hs; T_POP 3 h = 3 steps.
-  const std::vector<double> hs{1.0, 2.0, 3.0, 1.5, 1.0, 1.0, 2.6, 1.0};
-  const auto check = fc::hindcast_check(beam_table(), series(hs), 3600, beam(), 3.0, {0.7, 1.0}, {});
-  ASSERT_EQ(check.rows.size(), 2u);
-  // By hand: the six windows' largest Hs are 3, 3, 3, 1.5, 2.6, 2.6, i.e. utilisations 1.2,
-  // 1.2, 1.2, 0.6, 1.04, 1.04: one within 0.7, one within 1.0.
-  EXPECT_EQ(check.issue_times, 6u);
-  EXPECT_EQ(check.rows[0].decisions, 6u);
+  const std::vector<double> hs{1.0, 2.0, 3.0, 1.5, 1.0, 1.0, 2.4, 1.0, 0.0, 0.0};
+  const auto check = fc::hindcast_check(beam_table(), series(hs), 3600, beam(), 3.0, {0.5, 0.7, 1.0}, {});
+  ASSERT_EQ(check.rows.size(), 3u);
+  // By hand: the eight windows' largest Hs are 3, 3, 3, 1.5, 2.4, 2.4, 2.4, 1.0 (the last with
+  // two calm steps), i.e. utilisations 1.2, 1.2, 1.2, 0.6, 0.96, 0.96, 0.96, 0.4: one within
+  // 0.5, two within 0.7, five within 1.0.
+  EXPECT_EQ(check.issue_times, 8u);
+  EXPECT_EQ(check.rows[0].decisions, 8u);
   EXPECT_EQ(check.rows[0].go, 1u);
-  EXPECT_EQ(check.rows[1].go, 1u);
-  EXPECT_EQ(check.rows[0].exceeded_after_go, 0u);
-  EXPECT_EQ(check.rows[1].exceeded_after_go, 0u);
+  EXPECT_EQ(check.rows[1].go, 2u);
+  EXPECT_EQ(check.rows[2].go, 5u);
+  for (const auto& r : check.rows) EXPECT_EQ(r.exceeded_after_go, 0u);
 }
 
 TEST(ForecastCheck, ALognormalErrorGivesTheClosedFormGoFractionAndEveryGoExceeds) {
@@ -138,34 +141,68 @@ TEST(ForecastSite, TheBoundLongWaveOfANarrowBandTendsToTheSetDownClosedForm) {
   EXPECT_GT(fc::bound_long_wave_hs(s, 10.0, 1.0), got);
 }
 
-TEST(ForecastSite, StepsAtTheSiteAreTheTransformationsSummaryAndKeepTheTablesPeriod) {
+TEST(ForecastSite, ALongCrestedSeaAtNormalIncidenceShoalsByEnergyFluxFrequencyByFrequency) {
+  // Independent of the transformation's code: at normal incidence each frequency's variance
+  // scales by c_g0 / c_g1 (energy-flux conservation), so the site's m0 is the sum over the
+  // Pierson-Moskowitz spectrum of S(w) dw c_g(w, h0) / c_g(w, h1), on the same frequencies.
   fc::ForecastSeaState offshore;
   offshore.time_s = 0;
   offshore.hs_m = 2.0;
   offshore.tp_s = 9.0;
-  offshore.wave_from_deg = 45.0;  // travelling towards 225 deg
+  offshore.wave_from_deg = 45.0;  // travelling towards 225 deg, the shoreward normal
   fc::SiteSettings site;
   site.contours.shoreward_rad = 225.0 * deg;
   site.contours.offshore_depth_m = 40.0;
   site.contours.site_depth_m = 12.0;
+  site.spreading = {wk::waves::SpreadingKind::long_crested, 1.0};
   std::vector<std::string> notes;
-  const auto at = fc::at_site({offshore}, wk::waves::PeriodKind::tp, site, notes);
+  const auto at = fc::at_site({offshore}, wk::waves::PeriodKind::tp, site, "test", notes);
   ASSERT_EQ(at.size(), 1u);
-  wk::waves::OffshoreSea sea;
-  sea.spectrum.shape = wk::waves::SpectrumShape::pierson_moskowitz;
-  sea.spectrum.hs_m = 2.0;
-  sea.spectrum.period_s = 9.0;
-  sea.spectrum.period_kind = wk::waves::PeriodKind::tp;
-  sea.mean_direction_rad = 225.0 * deg;
-  sea.spreading = site.spreading;
-  wk::waves::SiteGrid grid;
-  grid.frequencies = {0.1, 4.0, 160};
-  const auto t = wk::waves::transform_sea_state(sea, site.contours, grid);
-  EXPECT_NEAR(*at[0].hs_m, t.site_summary->hs_m, 1e-12);
-  EXPECT_GT(*at[0].hs_m, 2.0 * 0.85);  // shoaling at 9 s from 40 to 12 m, little lost offshore
-  EXPECT_NEAR(*at[0].wave_from_deg, 45.0, 1e-6);  // normal incidence stays normal
+
+  wk::waves::SpectrumParameters p;
+  p.shape = wk::waves::SpectrumShape::pierson_moskowitz;
+  p.hs_m = 2.0;
+  p.period_s = 9.0;
+  const auto spectrum = wk::waves::make_spectrum(p);
+  // The site grid's frequencies and trapezoid weights (site_conditions.cpp: 160 from 0.1 to 4 rad/s).
+  const std::vector<double> omega = wk::waves::frequency_grid({0.1, 4.0, 160});
+  const Eigen::VectorXd weight = wk::waves::quadrature_weights(omega);
+  double m0_offshore = 0.0, m0_site = 0.0;
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    const double w = omega[i];
+    const double e = wk::waves::density(spectrum, w) * weight(static_cast<Eigen::Index>(i));
+    m0_offshore += e;
+    m0_site += e * wk::waves::group_velocity(w, 40.0) / wk::waves::group_velocity(w, 12.0);
+  }
+  EXPECT_NEAR(*at[0].hs_m, 4.0 * std::sqrt(m0_site), 1e-6);
+  EXPECT_NEAR(4.0 * std::sqrt(m0_offshore), 2.0, 2e-3);  // the grid holds the spectrum
+  // In intermediate depth the shoaling coefficient dips below 1 before it rises: 9 s waves
+  // lose 3 % of their height from 40 to 12 m.
+  EXPECT_LT(*at[0].hs_m, 2.0);
+  EXPECT_NEAR(*at[0].wave_from_deg, 45.0, 1e-9);  // normal incidence stays normal
   EXPECT_TRUE(at[0].tp_s.has_value());
-  EXPECT_FALSE(at[0].tz_s.has_value());
+  EXPECT_FALSE(at[0].tz_s.has_value());  // the table's period only
   EXPECT_GT(*at[0].long_wave_hs_m, 0.0);
-  EXPECT_FALSE(notes.empty());
+}
+
+TEST(ForecastSite, AStepThatCannotBeMovedToTheSiteIsNotJudgedWithItsOffshoreValues) {
+  fc::ForecastSeaState s;
+  s.time_s = 0;
+  s.hs_m = 1.5;
+  s.tp_s = 8.0;  // no direction
+  fc::ForecastSeaState calm = s;
+  calm.hs_m = 0.0;
+  fc::SiteSettings site;
+  std::vector<std::string> notes;
+  const auto at = fc::at_site({s, calm}, wk::waves::PeriodKind::tp, site, "test", notes);
+  EXPECT_EQ(at[0].missing_reason, "cannot be moved to the site without a wave direction");
+  EXPECT_TRUE(at[1].missing_reason.empty());
+  EXPECT_EQ(*at[1].hs_m, 0.0);
+  fc::ForecastSettings settings;
+  settings.heading.relative_deg = 90.0;  // would judge the offshore values if the reason were ignored
+  const auto run = fc::forecast_operability(beam_table(), at, 3600, settings);
+  EXPECT_EQ(run.steps[0].status, fc::StepStatus::missing_value);
+  EXPECT_EQ(run.steps[0].reason, "cannot be moved to the site without a wave direction");
+  EXPECT_EQ(run.steps[1].status, fc::StepStatus::go);  // calm
+  EXPECT_EQ(run.steps[1].utilisation[1], 0.0);
 }

@@ -208,7 +208,9 @@ TEST(ForecastOperability, WindowStepsFitWhereTheirWholeReferencePeriodIsWithinTh
   fits = fc::window_step_fits(run, windows, op, notes);
   EXPECT_FALSE(fits[0].earliest_start_s[0].has_value());
   const std::string csv = fc::format_windows_csv(windows, fits);
-  EXPECT_EQ(csv, "window,start_utc,end_utc,length_h,steps,lift_earliest_start_utc\n1,2000-01-01 00:00,2000-01-01 07:00,7,7,\n");
+  // The window reaches the forecast's end: open, and the notes say the lift may fit later.
+  EXPECT_EQ(csv, "window,start_utc,end_utc,length_h,steps,open_end,lift_earliest_start_utc\n1,2000-01-01 00:00,2000-01-01 07:00,7,7,yes,\n");
+  EXPECT_NE(notes.back().find("it may fit when the window goes on"), std::string::npos) << notes.back();
 }
 
 TEST(ForecastTable, ReadBackEqualsTheTableWritten) {
@@ -294,4 +296,111 @@ TEST(ForecastTable, AWrittenTableOfDsv80ReadsBackAsItsDirectEvaluation) {
     EXPECT_NEAR(stored.table.value[i], direct.table.value[i], 6e-6 * direct.table.value[i]) << i;
   EXPECT_EQ(stored.table.units[1], "deg");
   EXPECT_NEAR(stored.table.unit_to_si[1], deg, 1e-12);  // pitch in degrees in the file, radians inside
+}
+
+TEST(ForecastOperability, ACalmStepIsAGoAndAnIssueTimeAfterTheFirstStepIsRefused) {
+  const ResponseTable t = hand_table();
+  auto sea = head_sea_forecast({0.0, 1.0});
+  sea[0].tz_s.reset();  // a calm hour needs no period
+  const fc::ForecastRun run = fc::forecast_operability(t, sea, 3600, heading_north(1.0));
+  EXPECT_EQ(run.steps[0].status, fc::StepStatus::go);
+  EXPECT_EQ(run.steps[0].value[0], 0.0);
+  EXPECT_EQ(run.steps[0].governing, -1);
+  fc::ForecastSettings late = heading_north(1.0);
+  late.issue_time_s = sea[1].time_s;
+  EXPECT_NE(wk::test::input_error_message([&] { (void)fc::forecast_operability(t, sea, 3600, late); }).find("is after the forecast's first step"),
+            std::string::npos);
+  fc::ForecastSettings early = heading_north(1.0);
+  early.issue_time_s = sea[0].time_s - 6 * 3600;
+  EXPECT_DOUBLE_EQ(fc::forecast_operability(t, sea, 3600, early).steps[1].lead_h, 7.0);
+}
+
+TEST(ForecastOperability, ATableOverTheWholeCircleKeepsPortAndStarboardApart) {
+  // A berthed ship's table: waves from the sea side (90 deg) move it, from the quay side
+  // (270 deg) far less.
+  ResponseTable t;
+  t.heading_rad = {0.0, 90 * deg, 180 * deg, 270 * deg, 360 * deg};
+  t.period_s = {6.0, 10.0};
+  t.hs_m = {1.0, 2.0};
+  t.criteria = {"sway"};
+  t.units = {"m"};
+  t.unit_to_si = {1.0};
+  t.stop_limit = {1.0};
+  t.value.assign(5 * 2 * 2, 0.0);
+  const double per_m[5] = {0.1, 0.6, 0.1, 0.2, 0.1};
+  for (std::size_t ih = 0; ih < 5; ++ih)
+    for (std::size_t ip = 0; ip < 2; ++ip)
+      for (std::size_t is = 0; is < 2; ++is) t.value[t.index(ih, ip, is, 0)] = per_m[ih] * t.hs_m[is];
+  auto sea = head_sea_forecast({1.0, 1.0});
+  sea[0].wave_from_deg = 90.0;   // onto a vessel heading north: from starboard, beta 90
+  sea[1].wave_from_deg = 270.0;  // from port, beta 270
+  const fc::ForecastRun run = fc::forecast_operability(t, sea, 3600, heading_north(1.0));
+  EXPECT_NEAR(run.steps[0].relative_heading_deg, 90.0, 1e-9);
+  EXPECT_NEAR(run.steps[1].relative_heading_deg, 270.0, 1e-9);
+  EXPECT_NEAR(run.steps[0].value[0], 0.6, 1e-12);
+  EXPECT_NEAR(run.steps[1].value[0], 0.2, 1e-12);
+  // A table on 0..180 folds them together (and says so).
+  const fc::ForecastRun folded = fc::forecast_operability(hand_table(), sea, 3600, heading_north(1.0));
+  EXPECT_NEAR(folded.steps[1].relative_heading_deg, 90.0, 1e-9);
+  EXPECT_NE(folded.notes.front().find("folded"), std::string::npos);
+}
+
+TEST(ForecastOperability, ATzForecastOnATpTableIsConvertedTheOtherWay) {
+  ResponseTable t = hand_table();
+  t.period_kind = wk::waves::PeriodKind::tp;
+  t.period_s = {8.0, 10.0, 14.0};
+  const fc::ForecastRun run = fc::forecast_operability(t, head_sea_forecast({1.0}, 7.118), 3600, heading_north(1.0));
+  EXPECT_NEAR(run.steps[0].period_s, 7.118 / wk::waves::tz_over_tp(1.0), 1e-12);
+  EXPECT_NEAR(run.steps[0].period_s, 10.0, 2e-3);
+}
+
+TEST(ForecastRun, StartAndHoursCutTheSeriesAndAreRefusedBeyondIt) {
+  const auto dir = wk::test::temporary_folder("forecast_run_cut");
+  wk::test::write_file(dir / "f.csv",
+                       "time,hs_m,tp_s,wave_from_deg\n2000-01-01 00:00,1.0,9,0\n2000-01-01 01:00,1.5,9,0\n"
+                       "2000-01-01 02:00,1.2,9,0\n2000-01-01 03:00,1.1,9,0\n");
+  fc::ForecastRequest r;
+  r.table_folder = (wk::test::source_dir() / "tests/forecast/data/small_table").string();
+  r.forecast_file = (dir / "f.csv").string();
+  r.read.columns.hs = "hs_m";
+  r.read.columns.tp = "tp_s";
+  r.read.columns.direction = "wave_from_deg";
+  r.settings.heading.heading_deg_true = 0.0;
+  r.start_s = *wk::climate::series::parse_utc_time("2000-01-01 01:00");
+  r.hours = 2.0;
+  const auto out = fc::run_forecast(r, wk::Progress{true});
+  ASSERT_EQ(out.run.steps.size(), 2u);
+  EXPECT_EQ(out.run.steps[0].time_s, *r.start_s);
+  EXPECT_DOUBLE_EQ(out.run.steps[0].hs_m, 1.5);
+  r.hours = 1e23;  // far beyond the series, never wrapped round to "all"
+  EXPECT_NE(wk::test::input_error_message([&] { (void)fc::run_forecast(r, wk::Progress{true}); }).find("runs past the forecast's last step"),
+            std::string::npos);
+  r.hours = 1.5;
+  EXPECT_NE(wk::test::input_error_message([&] { (void)fc::run_forecast(r, wk::Progress{true}); }).find("not a whole number"),
+            std::string::npos);
+  r.hours.reset();
+  r.start_s = *wk::climate::series::parse_utc_time("2000-01-01 01:30");
+  EXPECT_NE(wk::test::input_error_message([&] { (void)fc::run_forecast(r, wk::Progress{true}); }).find("is not a time step of the forecast"),
+            std::string::npos);
+}
+
+TEST(ForecastTable, AManifestWithDuplicateNamesAnUnknownKeyOrNoValuesIsRefused) {
+  const ResponseTable t = hand_table();
+  wk::operability::TableProvenance p;
+  const std::string csv = wk::operability::format_response_table_csv(t);
+  const std::string manifest = wk::operability::format_table_manifest(t, p);
+  const auto refuse = [&](const std::string& name, const std::string& table_csv, const std::string& table_manifest) {
+    const auto dir = wk::test::temporary_folder("forecast_manifest_" + name);
+    wk::test::write_file(dir / "response_table.csv", table_csv);
+    wk::test::write_file(dir / "manifest.toml", table_manifest);
+    return wk::test::input_error_message([&] { (void)wk::operability::read_response_table(dir.string()); });
+  };
+  std::string twice = manifest;
+  twice.replace(twice.find("[\"heave\", \"roll\"]"), 17, "[\"heave\", \"heave\"]");
+  EXPECT_NE(refuse("twice", csv, twice).find("named twice"), std::string::npos);
+  EXPECT_NE(refuse("unknown", csv, "colour = \"red\"\n" + manifest).find("colour"), std::string::npos);
+  EXPECT_NE(refuse("empty", csv.substr(0, csv.find('\n') + 1), manifest).find("the table holds no values"), std::string::npos);
+  std::string jonswap = manifest;
+  jonswap.replace(jonswap.find("\"pierson-moskowitz\""), 19, "\"jonswap\"");
+  EXPECT_NE(refuse("jonswap_without_gamma", csv, jonswap).find("gamma"), std::string::npos);
 }

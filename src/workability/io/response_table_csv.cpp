@@ -119,6 +119,9 @@ StoredTable read_response_table(const std::string& folder) {
   out.folder = folder;
   const std::string manifest_path = folder + "/manifest.toml";
   const TomlTable m = TomlTable::read_file(manifest_path);
+  m.check_keys({"workability_version", "vessel", "criteria", "vessel_digest", "criteria_digest", "spectrum", "gamma", "period",
+                "headings_deg", "periods_s", "hs_m", "criteria_names", "criteria_units", "criteria_unit_to_si",
+                "criteria_stop_limits_si", "notes"});
   ResponseTable& t = out.table;
   t.heading_rad = grid_from(m, "headings_deg", max_table_headings, 1.0 / deg);
   t.period_s = grid_from(m, "periods_s", max_table_periods, 1.0);
@@ -128,12 +131,19 @@ StoredTable read_response_table(const std::string& folder) {
   if (period != "tz_s" && period != "tp_s") throw InputError(manifest_path, m.field("period"), "expected \"tz_s\" or \"tp_s\", got \"" + period + "\"");
   t.period_kind = period == "tp_s" ? waves::PeriodKind::tp : waves::PeriodKind::tz;
   t.shape = waves::parse_spectrum_shape(m.string("spectrum"), manifest_path, m.field("spectrum"));
-  if (auto g = m.optional_number("gamma")) t.gamma = *g;
+  if (t.shape == waves::SpectrumShape::jonswap) {
+    // The DNV-RP-C205 relations the forecast uses (Tz/Tp) hold for 1 <= gamma <= 7.
+    t.gamma = m.number("gamma");
+    if (!(t.gamma >= 1.0 && t.gamma <= 7.0)) throw InputError(manifest_path, m.field("gamma"), fmt::format("{:g} violates 1 <= gamma <= 7", t.gamma));
+  }
   t.criteria = m.strings("criteria_names");
   t.units = m.strings("criteria_units");
   t.unit_to_si = m.numbers("criteria_unit_to_si");
   t.stop_limit = m.numbers("criteria_stop_limits_si");
   if (t.criteria.empty()) throw InputError(manifest_path, m.field("criteria_names"), "no criteria");
+  for (std::size_t c = 0; c < t.criteria.size(); ++c)
+    if (std::find(t.criteria.begin(), t.criteria.begin() + static_cast<std::ptrdiff_t>(c), t.criteria[c]) != t.criteria.begin() + static_cast<std::ptrdiff_t>(c))
+      throw InputError(manifest_path, m.field("criteria_names"), "criterion '" + t.criteria[c] + "' is named twice");
   for (const auto& [key, size] : {std::pair{"criteria_units", t.units.size()}, std::pair{"criteria_unit_to_si", t.unit_to_si.size()},
                                   std::pair{"criteria_stop_limits_si", t.stop_limit.size()}})
     if (size != t.criteria.size())
@@ -188,6 +198,8 @@ StoredTable read_response_table(const std::string& folder) {
                                    rows_of[ic], cells));
     if (rows_of[ic] == 0) t.notes.push_back(fmt::format("{}: not evaluated in the table (no rows)", t.criteria[ic]));
   }
+  if (std::all_of(rows_of.begin(), rows_of.end(), [](std::size_t n) { return n == 0; }))
+    throw InputError(csv_path, "", "the table holds no values: no criterion has a row");
   return out;
 }
 
