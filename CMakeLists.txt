@@ -102,6 +102,21 @@ file(GLOB WORKABILITY_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cl
 add_executable(workability ${WORKABILITY_CLI_SOURCES})
 target_link_libraries(workability PRIVATE workability_lib CLI11::CLI11 toml11::toml11 workability_warnings)
 
+# The sweep over the ranks of an MPI job (docs/sweep.md): an extra program, built only when CMake
+# finds MPI; the rest of the build does not change either way.
+option(WORKABILITY_MPI "Build workability-sweep-mpi when MPI is found" ON)
+set(WORKABILITY_HAVE_MPI OFF)
+if(WORKABILITY_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(WORKABILITY_HAVE_MPI ON)
+    add_executable(workability-sweep-mpi src/mpi/sweep_mpi.cpp)
+    target_link_libraries(workability-sweep-mpi PRIVATE workability_lib MPI::MPI_CXX CLI11::CLI11 workability_warnings)
+  else()
+    message(STATUS "MPI not found: workability-sweep-mpi is not built")
+  endif()
+endif()
+
 if(WORKABILITY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libtoml11-dev libfmt-dev libnetcdf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-14 libclang-rt-14-dev
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

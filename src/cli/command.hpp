@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,12 @@ inline CLI::Option* add_threads_option(CLI::App& sub, int& threads, const std::s
   return sub.add_option("--threads", threads, description + " (0: all cores, at most 1024)")
       ->check(CLI::Range(0, max_threads));
 }
+
+/// Thrown by a command that completed and wrote its outputs although part of its work failed
+/// (a sweep's failed sites): one line on stderr and exit status 4.
+struct PartialFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 /// Registers a command; returns true so that a file can register at static initialisation:
 ///   const bool registered = register_command("jobs", "...", [](CLI::App& sub, ...) {...});

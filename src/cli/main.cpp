@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "workability: error: %s\n", e.what());
     return 2;
+  } catch (const cli::PartialFailure& e) {
+    // The run completed and wrote its outputs, but part of it failed (docs/sweep.md).
+    std::fprintf(stderr, "workability: finished with failures: %s\n", e.what());
+    return 4;
   } catch (const Interrupted&) {
     std::fprintf(stderr, "workability: interrupted; no output was written\n");
     return 130;

@@ -218,3 +218,10 @@ add_test(NAME cli.response_table_berthed
          COMMAND sh -c "${WK} -q response-table --vessel ${PROJECT_SOURCE_DIR}/vessels/dsv-80 --berth ${PROJECT_SOURCE_DIR}/berths/dsv80-quay.toml --criteria ${PROJECT_SOURCE_DIR}/criteria/sea21-container.toml --headings 150 --tz 5,7 --hs 0.5,1 --check-points 0 --moored-duration-h 0.2 --out ${CLI_OUT}/response_table_berthed && grep -c , ${CLI_OUT}/response_table_berthed/response_table.csv && grep '^vessel_digest' ${CLI_OUT}/response_table_berthed/manifest.toml && grep -c 'moored grid' ${CLI_OUT}/response_table_berthed/manifest.toml")
 set_tests_properties(cli.response_table_berthed PROPERTIES PASS_REGULAR_EXPRESSION
                      "^25\nvessel_digest = \"[0-9a-f]+\\+[0-9a-f]+\"\n[1-9]")
+
+# A sweep with a failed site (docs/sweep.md): it completes, writes every table, lists the failed
+# site with its reason, and exits with status 4.
+add_test(NAME cli.sweep_with_a_bad_site
+         COMMAND sh -c "${WK} -q sweep ${PROJECT_SOURCE_DIR}/tests/study/data/sweep_with_a_bad_site.toml --out ${CLI_OUT}/sweep; echo status $?; cut -d, -f1-5 ${CLI_OUT}/sweep/sweep_results.csv | head -2; grep -c '^marin,' ${CLI_OUT}/sweep/sweep_results.csv; cut -c1-40 ${CLI_OUT}/sweep/sweep_errors.csv")
+set_tests_properties(cli.sweep_with_a_bad_site PROPERTIES PASS_REGULAR_EXPRESSION
+                     "status 4\nsite,vessel,heading_deg,start_month,method\nmarin,dsv-80,180.0,all,exact\n9\nsite,reason\nscatter-only,")
