@@ -27,6 +27,11 @@
 
 namespace workability::study {
 
+namespace {
+// The most sea states whose roll-linearised RAOs a vessel keeps (see sea_state_raos below).
+constexpr std::size_t max_cached_sea_states = 2048;
+}  // namespace
+
 std::vector<double> study_frequencies() {
   // 0.15..2.5 rad/s (periods 2.5..42 s), 48 points, geometric: resolves the roll and heave
   // resonances of 80-110 m vessels and the spectra of the scatter diagrams' periods.
@@ -111,6 +116,9 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
         model->viscous, devices.settings.reference_roll_amplitude_rad, model->roll_natural_frequency_rad_s);
     out.raos = response::roll::linearised_raos(*db, *model, b44_reference, 0.0);
     // Sea-state RAOs: the stochastic linearisation per sea state, cached per (heading, Tp, Hs).
+    // The cache is emptied when it holds max_cached_sea_states RAO sets (about 40 kB each):
+    // a limit search revisits its own sea states, but a sweep's every site brings new ones,
+    // and an unbounded cache grew by 115 MB a site.
     auto base = std::make_shared<const response::roll::RollBaseResponse>(response::roll::roll_base_response(*db));
     auto cache = std::make_shared<std::map<std::tuple<double, double, double>, response::RaoSet>>();
     auto mutex = std::make_shared<std::mutex>();
@@ -126,6 +134,7 @@ VesselResponses vessel_responses(const VesselSpec& spec, const std::vector<doubl
       if (r.termination != response::roll::Termination::converged)
         result.messages.insert(result.messages.begin(), "roll linearisation: " + r.message);
       std::lock_guard<std::mutex> lock(*mutex);
+      if (cache->size() >= max_cached_sea_states) cache->clear();
       cache->emplace(key, r.raos);
       return result;
     };

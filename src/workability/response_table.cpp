@@ -48,8 +48,10 @@ std::optional<double> ResponseTable::at(std::size_t ic, double heading, double p
     if (hs_m.size() == 1 || hs <= hs_m.front()) return value[index(ih, ip, 0, ic)] / hs_m.front();
     return (1.0 - ts) * value[index(ih, ip, ks - 1, ic)] / hs_m[ks - 1] + ts * value[index(ih, ip, ks, ic)] / hs_m[ks];
   };
-  const auto [kh, th] = *bh;
-  const auto [kp, tp] = *bp;
+  // Plain copies, not structured bindings: clang 14 (the fuzz and sanitizer toolchain) cannot
+  // capture a binding in a lambda.
+  const std::size_t kh = bh->first, kp = bp->first;
+  const double th = bh->second, tp = bp->second;
   auto along_period = [&](std::size_t ih) {
     if (period_s.size() == 1) return per_metre(ih, 0);
     return (1.0 - tp) * per_metre(ih, kp - 1) + tp * per_metre(ih, kp);

@@ -8,6 +8,8 @@
 
 #include "study/run_study.hpp"
 #include "study/sweep.hpp"
+#include "study/vessel_responses.hpp"
+#include "waves/spectrum.hpp"
 #include "test_support.hpp"
 
 namespace wk = workability;
@@ -79,4 +81,28 @@ TEST(Sweep, AFileWithBadSiteNamesOrNoSitesIsRefused) {
   EXPECT_NE(refuse("path", "study = \"study.toml\"\n[[site]]\nname = \"../x\"\nclimate = \"c\"\n").find("site[0].name"), std::string::npos);
   EXPECT_NE(refuse("none", "study = \"study.toml\"\n").find("no sites"), std::string::npos);
   EXPECT_NE(refuse("unknown", "study = \"study.toml\"\nsites = 3\n" + site).find("sites"), std::string::npos);
+}
+
+TEST(Sweep, TheRollCacheIsBoundedAndGivesTheSameRaosAfterItIsEmptied) {
+  // A sweep brings new sea states at every site; the vessel's cache of roll-linearised RAOs is
+  // emptied when full (study/vessel_responses.cpp). A sea state asked for again after that is
+  // computed again, and comes out the same.
+  wk::study::VesselSpec v;
+  v.name = "dsv-80-tank";
+  v.path = (wk::test::source_dir() / "vessels/dsv-80-tank").string();
+  const auto r = wk::study::vessel_responses(v, {3.141592653589793}, false);
+  ASSERT_TRUE(static_cast<bool>(r.sea_state_raos));
+  wk::waves::SpectrumParameters p;
+  p.shape = wk::waves::SpectrumShape::pierson_moskowitz;
+  p.hs_m = 2.0;
+  p.period_s = 9.0;
+  const auto first = r.sea_state_raos(3.141592653589793, wk::waves::make_spectrum(p)).raos;
+  for (int k = 0; k < 2100; ++k) {  // more distinct sea states than the cache holds
+    p.hs_m = 0.5 + 0.001 * k;
+    (void)r.sea_state_raos(3.141592653589793, wk::waves::make_spectrum(p));
+  }
+  p.hs_m = 2.0;
+  const auto again = r.sea_state_raos(3.141592653589793, wk::waves::make_spectrum(p)).raos;
+  ASSERT_EQ(again.rao.size(), first.rao.size());
+  for (std::size_t i = 0; i < first.rao.size(); ++i) EXPECT_EQ(again.rao[i], first.rao[i]);
 }
