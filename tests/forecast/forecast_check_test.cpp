@@ -9,6 +9,7 @@
 #include "forecast/forecast_check.hpp"
 #include "forecast/site_conditions.hpp"
 #include "mooring/long_waves.hpp"
+#include "hand_table.hpp"
 #include "waves/dispersion.hpp"
 #include "waves/statistics.hpp"
 #include "waves/site_transformation.hpp"
@@ -19,25 +20,7 @@ namespace fc = workability::forecast;
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-wk::operability::ResponseTable beam_table() {
-  wk::operability::ResponseTable t;
-  t.heading_rad = {0.0, 90 * deg, 180 * deg};
-  t.period_s = {6.0, 10.0};
-  t.hs_m = {1.0, 2.0, 3.0, 4.0};
-  t.criteria = {"heave", "roll"};
-  t.units = {"m", "deg"};
-  t.unit_to_si = {1.0, deg};
-  t.stop_limit = {2.0, 5.0 * deg};
-  t.value.assign(3 * 2 * 4 * 2, 0.0);
-  const double roll_per_m[3] = {0.5, 2.0, 0.5};
-  for (std::size_t ih = 0; ih < 3; ++ih)
-    for (std::size_t ip = 0; ip < 2; ++ip)
-      for (std::size_t is = 0; is < 4; ++is) {
-        t.value[t.index(ih, ip, is, 0)] = 0.5 * t.hs_m[is];
-        t.value[t.index(ih, ip, is, 1)] = roll_per_m[ih] * t.hs_m[is] * deg;
-      }
-  return t;
-}
+using workability::test::hand_table;
 
 std::vector<fc::ForecastSeaState> series(const std::vector<double>& hs) {
   std::vector<fc::ForecastSeaState> out;
@@ -65,7 +48,7 @@ double normal_cdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
 TEST(ForecastCheck, APerfectForecastNeverLeadsToAnExceedanceAndGoesWhereTheWindowIsWithinAlpha) {
   // Roll utilisation in beam seas = 2 Hs / 5 = 0.4 Hs; T_POP 3 h = 3 steps.
   const std::vector<double> hs{1.0, 2.0, 3.0, 1.5, 1.0, 1.0, 2.4, 1.0, 0.0, 0.0};
-  const auto check = fc::hindcast_check(beam_table(), series(hs), 3600, beam(), 3.0, {0.5, 0.7, 1.0}, {});
+  const auto check = fc::hindcast_check(hand_table(), series(hs), 3600, beam(), 3.0, {0.5, 0.7, 1.0}, {});
   ASSERT_EQ(check.rows.size(), 3u);
   // By hand: the eight windows' largest Hs are 3, 3, 3, 1.5, 2.4, 2.4, 2.4, 1.0 (the last with
   // two calm steps), i.e. utilisations 1.2, 1.2, 1.2, 0.6, 0.96, 0.96, 0.96, 0.4: one within
@@ -88,7 +71,7 @@ TEST(ForecastCheck, ALognormalErrorGivesTheClosedFormGoFractionAndEveryGoExceeds
   error.realisations = 10;
   error.seed = 7;
   const std::vector<double> alphas{0.8, 0.9, 1.0};
-  const auto check = fc::hindcast_check(beam_table(), series(hs), 3600, beam(), 6.0, alphas, error, 2);
+  const auto check = fc::hindcast_check(hand_table(), series(hs), 3600, beam(), 6.0, alphas, error, 2);
   for (std::size_t a = 0; a < alphas.size(); ++a) {
     const auto& r = check.rows[a];
     const double p = normal_cdf(std::log(alphas[a] / 1.2) / 0.2);
@@ -97,7 +80,7 @@ TEST(ForecastCheck, ALognormalErrorGivesTheClosedFormGoFractionAndEveryGoExceeds
     EXPECT_EQ(r.exceeded_after_go, r.go);
   }
   // The realisations do not depend on the thread count.
-  const auto one = fc::hindcast_check(beam_table(), series(hs), 3600, beam(), 6.0, alphas, error, 1);
+  const auto one = fc::hindcast_check(hand_table(), series(hs), 3600, beam(), 6.0, alphas, error, 1);
   for (std::size_t a = 0; a < alphas.size(); ++a) EXPECT_EQ(one.rows[a].go, check.rows[a].go);
 }
 
@@ -109,7 +92,7 @@ TEST(ForecastCheck, ALowerAlphaGivesFewerExceedancesAfterAGo) {
   error.sigma_0 = 0.05;
   error.sigma_per_day = 0.2;
   error.realisations = 5;
-  const auto check = fc::hindcast_check(beam_table(), series(hs), 3600, beam(), 12.0, {0.7, 0.85, 1.0}, error);
+  const auto check = fc::hindcast_check(hand_table(), series(hs), 3600, beam(), 12.0, {0.7, 0.85, 1.0}, error);
   EXPECT_GT(check.rows[2].exceeded_after_go, 0u);
   EXPECT_LT(check.rows[0].exceedance_rate(), check.rows[1].exceedance_rate());
   EXPECT_LT(check.rows[1].exceedance_rate(), check.rows[2].exceedance_rate());
@@ -200,7 +183,7 @@ TEST(ForecastSite, AStepThatCannotBeMovedToTheSiteIsNotJudgedWithItsOffshoreValu
   EXPECT_EQ(*at[1].hs_m, 0.0);
   fc::ForecastSettings settings;
   settings.heading.relative_deg = 90.0;  // would judge the offshore values if the reason were ignored
-  const auto run = fc::forecast_operability(beam_table(), at, 3600, settings);
+  const auto run = fc::forecast_operability(hand_table(), at, 3600, settings);
   EXPECT_EQ(run.steps[0].status, fc::StepStatus::missing_value);
   EXPECT_EQ(run.steps[0].reason, "cannot be moved to the site without a wave direction");
   EXPECT_EQ(run.steps[1].status, fc::StepStatus::go);  // calm

@@ -11,6 +11,7 @@
 #include "forecast/forecast_files.hpp"
 #include "forecast/forecast_run.hpp"
 #include "study/response_table_run.hpp"
+#include "hand_table.hpp"
 #include "test_support.hpp"
 #include "waves/spectrum.hpp"
 #include "workability/io/response_table_csv.hpp"
@@ -22,26 +23,7 @@ using wk::operability::ResponseTable;
 namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 
-ResponseTable hand_table() {
-  ResponseTable t;
-  t.heading_rad = {0.0, 90 * deg, 180 * deg};
-  t.period_s = {6.0, 8.0, 10.0};
-  t.hs_m = {1.0, 2.0, 3.0, 4.0};
-  t.period_kind = wk::waves::PeriodKind::tz;
-  t.criteria = {"heave", "roll"};
-  t.units = {"m", "deg"};
-  t.unit_to_si = {1.0, deg};
-  t.stop_limit = {2.0, 5.0 * deg};
-  t.value.assign(3 * 3 * 4 * 2, 0.0);
-  const double roll_per_m[3] = {0.5, 2.0, 0.5};
-  for (std::size_t ih = 0; ih < 3; ++ih)
-    for (std::size_t ip = 0; ip < 3; ++ip)
-      for (std::size_t is = 0; is < 4; ++is) {
-        t.value[t.index(ih, ip, is, 0)] = 0.5 * t.hs_m[is];
-        t.value[t.index(ih, ip, is, 1)] = roll_per_m[ih] * t.hs_m[is] * deg;
-      }
-  return t;
-}
+using workability::test::hand_table;
 
 std::vector<fc::ForecastSeaState> head_sea_forecast(const std::vector<double>& hs, double tz = 7.0) {
   std::vector<fc::ForecastSeaState> out;
