@@ -1,10 +1,18 @@
-// Job-duration engine performance (issue 2): the exact distribution for the MARIN 8-state
+// Job-duration engine performance: the exact distribution for the MARIN 8-state
 // North Sea chain and a 240 h job with lost-work:24 (target < 5 ms), and Monte Carlo
-// throughput for the same case (target >= 2 million realisations per second on 2 cores).
-// Workable: states 1..3 (Hs < 3 m). Run: build/bench/bench_jobs
+// throughput for the same case (target >= 10 million realisations per second on 2 cores;
+// docs/method.md section 7, "Monte Carlo by stays").
+// Workable: states 1..3 (Hs < 3 m). The planning targets at scale: a 24,000 h job on the same
+// chain (target < 100 ms) and a 240 h job on the hourly ERA5 chain with 61 classes of 0.1 m
+// counted from ../shared/data (target < 50 ms; skipped when the data is absent).
+// Run: build/bench/bench_jobs
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "climate/io/climate_reader.hpp"
+#include "climate/io/series_reader.hpp"
+#include "climate/series/series_statistics.hpp"
 #include "jobs/job_duration.hpp"
 
 namespace {
@@ -34,6 +42,44 @@ void ExactDistribution_Marin8_240h_LostWork24(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k.job, k.process, k.start));
 }
 BENCHMARK(ExactDistribution_Marin8_240h_LostWork24)->Unit(benchmark::kMillisecond);
+
+void ExactDistribution_Marin8_24000h_LostWork24(benchmark::State& state) {
+  Case k = marin_case();
+  k.job.work_h = 24'000.0;
+  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k.job, k.process, k.start));
+}
+BENCHMARK(ExactDistribution_Marin8_24000h_LostWork24)->Unit(benchmark::kMillisecond);
+
+// The hourly ERA5 South China Sea series in 61 Hs classes 0, 0.1, ..., 6.0 m (a full counted
+// chain, as `climate-from-series --dt 1h --classes 0,0.1,...,6.0` makes it); workable Hs < 1.5 m.
+void ExactDistribution_Era5Hourly61_240h_LostWork24(benchmark::State& state) {
+  using namespace workability;
+  const std::string era5 = std::string(WORKABILITY_SHARED_DATA) + "/metocean/ERA5_lon109.94_lat15.51_20000101_20101231.csv";
+  if (!std::filesystem::exists(era5)) {
+    state.SkipWithError("../shared/data/metocean is absent");
+    return;
+  }
+  climate::series::SeriesReadOptions o;
+  o.columns.hs = "swh";
+  const auto series = climate::series::read_csv_series(era5, o);
+  std::vector<double> limits;
+  for (int i = 0; i <= 60; ++i) limits.push_back(0.1 * i);
+  const auto states = climate::series::classify(series, limits);
+  const auto chain = climate::series::full_chain(climate::series::total_counts(climate::series::count_transitions_by_month(states)), 1.0, "all months").chain;
+  const auto process = climate::stationary_process(chain);
+  const Eigen::VectorXd start = climate::stationary_distribution(chain.transition);
+  jobs::JobModel job;
+  job.work_h = 240.0;
+  job.penalty = jobs::Penalty::lost_work;
+  job.penalty_h = 24.0;
+  for (std::size_t s = 0; s < process.state_count(); ++s) {
+    job.stop_workable.push_back(s < 15);
+    job.resume_workable.push_back(s < 15);
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(jobs::exact_distribution(job, process, start));
+  state.counters["states"] = static_cast<double>(process.state_count());
+}
+BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24)->Unit(benchmark::kMillisecond);
 
 void MonteCarlo_Marin8_240h_LostWork24(benchmark::State& state) {
   const Case k = marin_case();

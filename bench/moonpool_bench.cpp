@@ -1,4 +1,4 @@
-// Moonpool response functions: 40 periods x 2 amplitudes x 8 headings (issue 7 target: under
+// Moonpool response functions: 40 periods x 2 amplitudes x 8 headings (target: under
 // 2 s on 2 cores). Ship RAOs of vessels/dsv-80 by strip theory are computed once, outside the
 // timed loop; the timed part is the 640 time-domain simulations of the water column.
 //   build-*/bench/bench_moonpool --benchmark_filter=ResponseFunctions

@@ -1,4 +1,4 @@
-// Performance of the sea-state roll loop (issue 5, "Benchmark"): dsv-80 with the MARIN tank,
+// Performance of the sea-state roll loop: dsv-80 with the MARIN tank,
 // the stochastic linearisation (roll B_eq and the tank's duct loss) on the 6-DOF solver for every
 // Tz column of the IACS Rec. 34 scatter diagram (1.5 .. 18.5 s, 18 columns) and 8 headings, at one
 // Hs per cell. The strip-theory database (8 headings, 111 frequencies) is built once, untimed.

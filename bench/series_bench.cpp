@@ -1,4 +1,4 @@
-// Climates from the 11-year hourly ERA5 South China Sea series (issue 6): building the 12
+// Climates from the 11-year hourly ERA5 South China Sea series: building the 12
 // monthly chains (classification, transition counts, counted matrices with the minimum-count
 // rule, and Rothkopf's tri-diagonal chains), and the replay of a 240 h job with a 1.5 m limit
 // from every one of the 96,432 hourly start times. Target: under 1 s each. The file is read

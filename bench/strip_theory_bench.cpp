@@ -1,5 +1,5 @@
 // Strip-theory database for vessels/dsv-80: 40 frequencies (0.10..2.05 rad/s) x 13 wave
-// directions (0..180 deg). Target: under 1 s (issue 4). Reports the threads used.
+// directions (0..180 deg). Target: under 1 s. Reports the threads used.
 #include <numbers>
 #include <thread>
 

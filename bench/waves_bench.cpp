@@ -1,4 +1,4 @@
-// Waves-stage performance on the path the workability stage takes (issue 3): limiting-Hs
+// Waves-stage performance on the path the workability stage takes: limiting-Hs
 // statistics for one vessel, 8 headings x 18 Tz columns (the IACS Rec. 34 diagram) x 6 criteria,
 // RAOs on 256 frequencies x 36 directions, cos^2 spreading, JONSWAP 3.3 at unit Hs.
 //   BM_CheapPath     moment_weights once, unit-Hs spectra once per Tz, spread |H|^2 once per

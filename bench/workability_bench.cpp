@@ -1,4 +1,4 @@
-// Limiting-Hs table (issue 3): one vessel (dsv-80 by strip theory, linear RAOs), 8 headings,
+// Limiting-Hs table: one vessel (dsv-80 by strip theory, linear RAOs), 8 headings,
 // the IACS Rec. 34 scatter diagram's 18 Tz columns, the MARIN criteria (the moonpool criterion
 // has no model here and is reported "not evaluated"). Target < 20 ms.
 // Run: build/bench/bench_workability
@@ -41,7 +41,7 @@ BENCHMARK(LimitingHs_Dsv80_8Headings_Iacs)->Unit(benchmark::kMillisecond);
 
 namespace {
 
-// Limiting-Hs table of dsv-80 with its U-tank (issue 5): 8 headings on the IACS Rec. 34
+// Limiting-Hs table of dsv-80 with its U-tank: 8 headings on the IACS Rec. 34
 // scatter diagram's 18 Tz columns, ship-motion criteria, including the stochastic roll
 // linearisation per sea state (the ratio iteration on Hs). Target < 0.5 s. The vessel's
 // responses (strip theory, roll model) are rebuilt outside the timing for every iteration so

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include "core/random_streams.hpp"
 #include "jobs/duration_counts.hpp"
 #include "jobs/job_rules.hpp"
+#include "jobs/stay_sampler.hpp"
 
 namespace workability::jobs {
 
@@ -156,6 +158,7 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
   const int S = rules.states;
   const int R = rules.phases / 2;
   const auto columns = column_rules(rules);
+  const auto levels = static_cast<std::size_t>(R / rules.steps_needed);  // delay levels per progress step
 
   DurationDistribution out;
   out.time_step_h = process.time_step_h;
@@ -173,29 +176,38 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
   double interruptions = 0.0, waiting_steps = 0.0, penalty_steps = 0.0;
   for (std::size_t t = 0; t < options.max_steps; ++t) {
     if (t % 64 == 0) throw_if_interrupted();
+    // Progress grows by at most one step per step, so at step t only r = p L + d with p <= t
+    // can hold mass (L delay levels): the rows beyond are exact zeros and are skipped (a long
+    // job's first steps cost little).
+    const int rows = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(R), (t + 1) * levels));
+    const int next_rows = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(R), (t + 2) * levels));
     // 1. The step's work, given the sea state of this step.
-    after.setZero();
+    const bool all_rows = next_rows == R;  // whole-matrix operations are faster than blocks
+    if (all_rows) after.setZero();
+    else after.topRows(next_rows).setZero();
     std::fill(after_used.begin(), after_used.end(), false);
     double finished = 0.0;
     for (int col = 0; col < 2 * S; ++col) {
       const ColumnRule& c = columns[static_cast<std::size_t>(col)];
       const double* m = mass.col(col).data();
-      const double total = mass.col(col).sum();
+      const double total = mass.col(col).head(rows).sum();
       if (total == 0.0) continue;
       waiting_steps += c.waiting * total;
       interruptions += c.interruption * total;
-      if (!c.penalty.empty()) penalty_steps += Eigen::Map<const Eigen::VectorXd>(c.penalty.data(), R).dot(mass.col(col));
+      if (!c.penalty.empty()) penalty_steps += Eigen::Map<const Eigen::VectorXd>(c.penalty.data(), rows).dot(mass.col(col).head(rows));
       after_used[static_cast<std::size_t>(c.target_on * S + col % S)] = true;
       double* a = after.col(c.target_on * S + col % S).data();
       for (const Segment& g : c.segments) {
+        if (g.src >= rows) break;  // segments are in order of r
+        const int len = std::min(g.len, rows - g.src);
         if (g.dst < 0) {
-          for (int i = 0; i < g.len; ++i) finished += m[g.src + i];
+          for (int i = 0; i < len; ++i) finished += m[g.src + i];
         } else if (g.reduce) {
           double sum = 0.0;
-          for (int i = 0; i < g.len; ++i) sum += m[g.src + i];
+          for (int i = 0; i < len; ++i) sum += m[g.src + i];
           a[g.dst] += sum;
         } else {
-          for (int i = 0; i < g.len; ++i) a[g.dst + i] += m[g.src + i];
+          for (int i = 0; i < len; ++i) a[g.dst + i] += m[g.src + i];
         }
       }
     }
@@ -207,19 +219,25 @@ DurationDistribution exact_distribution(const JobModel& job, const climate::SeaS
     if (dense[m]) {
       // A dense chain (counted from a series): one matrix product per half reads and writes each
       // column once, instead of one pass per non-zero entry.
-      mass.leftCols(S).noalias() = after.leftCols(S) * process.matrices[m];
-      mass.rightCols(S).noalias() = after.rightCols(S) * process.matrices[m];
+      if (all_rows) {
+        mass.leftCols(S).noalias() = after.leftCols(S) * process.matrices[m];
+        mass.rightCols(S).noalias() = after.rightCols(S) * process.matrices[m];
+      } else {
+        mass.topRows(next_rows).leftCols(S).noalias() = after.topRows(next_rows).leftCols(S) * process.matrices[m];
+        mass.topRows(next_rows).rightCols(S).noalias() = after.topRows(next_rows).rightCols(S) * process.matrices[m];
+      }
     } else {
       const SparseMatrix& p = sparse[m];
-      mass.setZero();
+      if (all_rows) mass.setZero();
+      else mass.topRows(next_rows).setZero();
       for (int col = 0; col < 2 * S; ++col) {
         if (!after_used[static_cast<std::size_t>(col)]) continue;
         const int half = col / S * S, i = col % S;
         for (std::size_t e = p.begin[static_cast<std::size_t>(i)]; e < p.begin[static_cast<std::size_t>(i) + 1]; ++e)
-          mass.col(half + p.target[e]) += p.value[e] * after.col(col);
+          mass.col(half + p.target[e]).head(next_rows) += p.value[e] * after.col(col).head(next_rows);
       }
     }
-    const double remaining = mass.sum();
+    const double remaining = all_rows ? mass.sum() : mass.topRows(next_rows).sum();
     if (remaining < options.tail_tolerance || t + 1 == options.max_steps) {
       out.tail_mass = remaining;
       break;
@@ -306,90 +324,76 @@ void simulate_range_stepwise(const detail::RuleTable& rules, const climate::SeaS
   }
 }
 
-// Stationary processes: sojourn by sojourn. The time spent in a state is geometric,
-// P(stay > g more steps) = P(s|s)^g (docs/method.md section 6), so it is drawn at once by
-// inversion, and the next state from the off-diagonal part of the row. Within a sojourn the
-// sea state is constant, so waiting (phase unchanged) and plain progress (one step of work
-// per step) are advanced in one jump; every other step (interruptions, penalties, restarts)
-// goes through the rule table one step at a time. The law of the path is exactly that of
-// step-by-step sampling; a test holds this engine to the exact distribution.
-struct SojournSampler {
-  std::vector<double> inv_log_stay;  // 1 / ln P(s|s); 0 when P(s|s) = 0
-  std::vector<bool> absorbing;
-  climate::TransitionSampler leave;  // P(j | s, j != s)
-  static Eigen::MatrixXd off_diagonal(const Eigen::MatrixXd& p) {
-    Eigen::MatrixXd q = p;
-    for (Eigen::Index i = 0; i < q.rows(); ++i) {
-      q(i, i) = 0.0;
-      const double sum = q.row(i).sum();
-      if (sum > 0.0) q.row(i) /= sum;
-      else q(i, i) = 1.0;  // absorbing: never used (the sojourn never ends)
-    }
-    return q;
+// Stationary processes: stay by stay (docs/method.md section 7, "Monte Carlo by stays"). Work
+// that is on goes on for as long as the sea state stays within the stop limit, and work that is
+// off waits for as long as it stays outside the resume limit, so one realisation alternates
+// whole stays in those two sets, each drawn at once with its exit state (jobs/stay_sampler.hpp).
+// Within a worked stay the restart delay is served first and the rest is progress; the stay's
+// exit is an interruption, with its penalty, and begins the wait. The law of the path is that
+// of step-by-step sampling, and the rules are those of job_model.hpp; a test holds this engine
+// to the exact distribution.
+struct StayModel {
+  detail::StaySampler worked;   // stays within the stop limit
+  detail::StaySampler waiting;  // stays outside the resume limit
+  std::vector<bool> resume;
+  std::uint64_t steps_needed = 0;
+  std::uint64_t penalty_steps = 0;
+  Penalty penalty = Penalty::none;
+  static std::vector<bool> outside(const std::vector<bool>& set) {
+    std::vector<bool> out(set.size());
+    for (std::size_t i = 0; i < set.size(); ++i) out[i] = !set[i];
+    return out;
   }
-  explicit SojournSampler(const Eigen::MatrixXd& p) : leave(off_diagonal(p)) {
-    for (Eigen::Index i = 0; i < p.rows(); ++i) {
-      const double stay = p(i, i);
-      absorbing.push_back(stay >= 1.0);
-      inv_log_stay.push_back(stay > 0.0 && stay < 1.0 ? 1.0 / std::log(stay) : 0.0);
-    }
-  }
+  StayModel(const JobModel& job, const detail::RuleTable& rules, const Eigen::MatrixXd& p, double dt)
+      : worked(p, job.stop_workable,
+               static_cast<std::uint64_t>(rules.steps_needed) + static_cast<std::uint64_t>(std::llround(job.penalty_h / dt))),
+        waiting(p, outside(job.resume_workable)), resume(job.resume_workable),
+        steps_needed(static_cast<std::uint64_t>(rules.steps_needed)),
+        penalty_steps(static_cast<std::uint64_t>(std::llround(job.penalty_h / dt))), penalty(job.penalty) {}
 };
 
-void simulate_range_sojourns(const detail::RuleTable& rules, const SojournSampler& sampler, const Eigen::VectorXd& start,
-                             const SimulationOptions& options, std::size_t first, std::size_t last, Accumulator& acc) {
-  const int stride = rules.progress_stride;
+void simulate_range_stays(const StayModel& model, const Eigen::VectorXd& start, const SimulationOptions& options,
+                          std::size_t first, std::size_t last, Accumulator& acc) {
   const auto cap = static_cast<std::uint64_t>(options.max_steps);
+  const std::uint64_t n = model.steps_needed;
   for (std::size_t k = first; k < last; ++k) {
     auto engine = make_fast_engine(options.seed, k);
+    auto next32 = [&engine] { return static_cast<std::uint32_t>(engine()); };
     int s = climate::draw_state(start, static_cast<double>(engine()) * 0x1p-32);
-    int q = rules.start_phase;
-    std::uint64_t waiting = 0, penalty = 0, interruptions = 0, t = 0;
-    bool done = false;
-    while (!done) {
-      // Length of this sojourn in s, in steps (>= 1), from a 64-bit uniform in (0, 1).
-      std::uint64_t length = cap;
-      const auto su = static_cast<std::size_t>(s);
-      if (!sampler.absorbing[su]) {
-        const std::uint64_t bits = (static_cast<std::uint64_t>(engine()) << 32) | engine();
-        const double u = (static_cast<double>(bits >> 11) + 0.5) * 0x1p-53;
-        const double extra = std::floor(std::log(u) * sampler.inv_log_stay[su]);
-        length = 1 + static_cast<std::uint64_t>(std::min(extra, static_cast<double>(cap)));
-      }
-      while (length > 0) {
-        const detail::Action& a = rules.at(q, s);
-        if (a.next_phase == q) {  // waiting with nothing changing: the rest of the sojourn
-          waiting += length;
-          t += length;
-          break;
-        }
-        if (a.waiting == 0 && a.penalty_steps == 0 && a.interruption == 0 &&
-            (a.next_phase < 0 || a.next_phase == q + stride)) {  // plain progress
-          const auto to_finish = static_cast<std::uint64_t>(rules.steps_needed - q / stride);
-          if (length >= to_finish) {
-            t += to_finish;
-            done = true;
-            break;
-          }
-          q += static_cast<int>(length) * stride;
-          t += length;
-          break;
-        }
-        waiting += a.waiting;
-        interruptions += a.interruption;
-        penalty += a.penalty_steps;
-        ++t;
-        --length;
-        if (a.next_phase < 0) {
-          done = true;
-          break;
-        }
-        q = a.next_phase;
-      }
+    std::uint64_t t = 0, waiting = 0, penalty = 0, interruptions = 0, progress = 0, delay = 0;
+    auto wait_from = [&](int state) {  // the steps outside the resume limit, from `state` on
+      const auto stay = model.waiting.draw(state, cap - std::min(t, cap), next32);
+      t += stay.length;
+      waiting += stay.length;
       if (t >= cap) throw std::runtime_error(fmt::format("realisation {} did not finish within {} steps", k, cap));
-      if (!done) s = sampler.leave.next(s, static_cast<std::uint32_t>(engine()));
+      return stay.exit;
+    };
+    if (!model.resume[static_cast<std::size_t>(s)]) s = wait_from(s);  // the first start needs the resume limit
+    while (true) {
+      const std::uint64_t to_finish = delay + (n - progress);
+      const auto stay = model.worked.draw(s, to_finish, next32);
+      if (stay.length >= to_finish) {  // done within this stay: the delay served, then the work
+        t += to_finish;
+        penalty += delay;
+        break;
+      }
+      const std::uint64_t served = std::min(stay.length, delay);
+      t += stay.length;
+      penalty += served;
+      delay -= served;
+      progress += stay.length - served;
+      // The exit step: an interruption (job_model.hpp), waited, with the penalty.
+      ++interruptions;
+      if (model.penalty == Penalty::lost_work) {
+        const std::uint64_t lost = std::min(progress, model.penalty_steps);
+        progress -= lost;
+        penalty += lost;
+      } else if (model.penalty == Penalty::restart_delay) {
+        delay = model.penalty_steps;
+      }
+      s = wait_from(stay.exit);
     }
-    record(acc, t, waiting, penalty, interruptions, rules.steps_needed, k);
+    record(acc, t, waiting, penalty, interruptions, model.steps_needed, k);
   }
 }
 
@@ -402,7 +406,9 @@ SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& p
   const detail::RuleTable rules = detail::compile_rules(job, process.time_step_h);
   const auto samplers = climate::make_samplers(process);
   const bool seasonal = process.schedule.size() > 1;
-  const SojournSampler sojourns(process.matrices.front());
+  // Stay tables only for a stationary process (a schedule of one matrix).
+  const std::optional<StayModel> stays =
+      seasonal ? std::nullopt : std::optional<StayModel>(std::in_place, job, rules, process.matrices.front(), process.time_step_h);
   // Realisations are handed out in blocks; each uses its own stream (seed, k), each block its
   // own accumulator, and the sums are integers merged in block order, so the result is the
   // same for any number of threads.
@@ -418,7 +424,7 @@ SimulationResult simulate(const JobModel& job, const climate::SeaStateProcess& p
     if (seasonal)
       simulate_range_stepwise(rules, process, samplers, start_probability, options, first, last, partial[b]);
     else
-      simulate_range_sojourns(rules, sojourns, start_probability, options, first, last, partial[b]);
+      simulate_range_stays(*stays, start_probability, options, first, last, partial[b]);
   });
   Accumulator total;
   for (const auto& p : partial) total.merge(p);

@@ -2,11 +2,14 @@
 
 #include <cmath>
 #include <functional>
+#include <tuple>
 
 #include "climate/io/climate_reader.hpp"
 #include "climate/rothkopf.hpp"
+#include "climate/series/monthly_process.hpp"
 #include "core/error.hpp"
 #include "jobs/job_duration.hpp"
+#include "jobs/job_rules.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
@@ -153,6 +156,65 @@ TEST(ExactDistribution, EqualsEnumerationOfAllPathsWithThePathPricer) {
   }
 }
 
+// ---- exact against the plain dynamic programme on every shipped chain ------------------------
+
+// The reference: the rule table of job_rules.hpp applied cell by cell, (phase, state) -> next
+// phase, then a dense product with the step's matrix; no columns, segments, sparse rows or
+// skipped rows. Returns the pmf until the unfinished mass falls below 1e-12.
+namespace {
+std::vector<double> plain_dynamic_programme(const JobModel& job, const climate::SeaStateProcess& process,
+                                            const Eigen::VectorXd& start) {
+  const detail::RuleTable rules = detail::compile_rules(job, process.time_step_h);
+  const int S = rules.states, Q = rules.phases;
+  Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(Q, S), after(Q, S);
+  mass.row(rules.start_phase) = start.transpose();
+  std::vector<double> pmf;
+  for (std::size_t t = 0; t < 100'000 && mass.sum() >= 1e-12; ++t) {
+    after.setZero();
+    double finished = 0.0;
+    for (int q = 0; q < Q; ++q)
+      for (int s = 0; s < S; ++s) {
+        const detail::Action& a = rules.at(q, s);
+        (a.next_phase < 0 ? finished : after(a.next_phase, s)) += mass(q, s);
+      }
+    pmf.push_back(finished);
+    mass = after * process.transition_after_step(t);
+  }
+  return pmf;
+}
+}  // namespace
+
+TEST(ExactDistribution, EqualsThePlainDynamicProgrammeOnEveryShippedChainPenaltyAndHysteresis) {
+  struct Case {
+    std::string name;
+    climate::SeaStateProcess process;
+    int stop_k, resume_k;
+  };
+  std::vector<Case> cases;
+  const auto marin = climate::read_climate((test::source_dir() / "climates/northsea-marin1986").string());
+  cases.push_back({"marin", climate::stationary_process(marin.require_chain()), 3, 3});
+  cases.push_back({"marin hysteresis", climate::stationary_process(marin.require_chain()), 3, 2});
+  const auto nora3 = climate::read_climate((test::source_dir() / "climates/northsea-nora3-2000").string());
+  ASSERT_TRUE(nora3.monthly.has_value());
+  cases.push_back({"nora3", climate::stationary_process(nora3.require_chain()), 4, 4});
+  cases.push_back({"nora3 from 15 March", climate::monthly_process(*nora3.monthly, 3, 15), 4, 3});
+  for (const Case& c : cases) {
+    const auto states = c.process.state_count();
+    const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
+    for (const std::string penalty : {"none", "lost-work:12", "restart-delay:6"}) {
+      JobModel job = job_with_limits(states, static_cast<std::size_t>(c.stop_k), static_cast<std::size_t>(c.resume_k), 47.0);
+      apply_penalty(job, penalty);
+      const auto exact = exact_distribution(job, c.process, start, {1e-12, 100'000});
+      const auto reference = plain_dynamic_programme(job, c.process, start);
+      ASSERT_GT(reference.size(), 24u) << c.name;
+      double worst = 0.0;
+      for (std::size_t k = 0; k < std::max(exact.pmf.size(), reference.size()); ++k)
+        worst = std::max(worst, std::abs((k < exact.pmf.size() ? exact.pmf[k] : 0.0) - (k < reference.size() ? reference[k] : 0.0)));
+      EXPECT_LT(worst, 1e-12) << c.name << " " << penalty;
+    }
+  }
+}
+
 // ---- exact against Monte Carlo on the MARIN North Sea chain ----------------------------------
 
 class ExactVersusMonteCarlo : public ::testing::TestWithParam<std::string> {};
@@ -179,6 +241,36 @@ TEST_P(ExactVersusMonteCarlo, MeanWithinThreeStandardErrorsAndP90Within2Percent)
 
 INSTANTIATE_TEST_SUITE_P(Penalties, ExactVersusMonteCarlo,
                          ::testing::Values("none", "lost-work:24", "restart-delay:24"));
+
+// The whole distribution, with hysteresis too: the Kolmogorov distance between the Monte Carlo
+// and the exact CDF stays below the 1 % critical value 1.63 / sqrt(N) of the Kolmogorov-Smirnov
+// test (conservative for a discrete law).
+class MonteCarloDistribution : public ::testing::TestWithParam<std::tuple<std::string, int>> {};
+
+TEST_P(MonteCarloDistribution, KolmogorovDistanceToTheExactCdfBelowTheOnePercentLevel) {
+  const auto process = northsea();
+  const auto start = stationary(process);
+  const auto& [penalty, resume_k] = GetParam();
+  JobModel job = job_with_limits(8, 3, static_cast<std::size_t>(resume_k), 120.0);
+  apply_penalty(job, penalty);
+  const auto exact = exact_distribution(job, process, start);
+  SimulationOptions options;
+  options.realisations = 200'000;
+  options.seed = 11;
+  const auto mc = simulate(job, process, start, options);
+  double fe = 0.0, fm = 0.0, distance = 0.0;
+  for (std::size_t k = 0; k < std::max(exact.pmf.size(), mc.distribution.pmf.size()); ++k) {
+    fe += k < exact.pmf.size() ? exact.pmf[k] : 0.0;
+    fm += k < mc.distribution.pmf.size() ? mc.distribution.pmf[k] : 0.0;
+    distance = std::max(distance, std::abs(fe - fm));
+  }
+  EXPECT_LT(distance, 1.63 / std::sqrt(static_cast<double>(options.realisations))) << penalty << " resume " << resume_k;
+  EXPECT_NEAR(mc.distribution.mean_penalty_h, exact.mean_penalty_h, 0.03 * exact.mean_penalty_h + 0.1) << penalty;
+}
+
+INSTANTIATE_TEST_SUITE_P(PenaltiesAndHysteresis, MonteCarloDistribution,
+                         ::testing::Combine(::testing::Values("none", "lost-work:24", "restart-delay:12"),
+                                            ::testing::Values(3, 2)));
 
 TEST(Simulate, ResultsDoNotDependOnTheThreadCount) {
   const auto process = northsea();
