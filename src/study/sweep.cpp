@@ -9,6 +9,9 @@
 #include <mutex>
 #include <numbers>
 #include <set>
+#include <stdexcept>
+
+#include <unistd.h>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -18,6 +21,8 @@
 #include "core/output_folder.hpp"
 #include "core/parallel.hpp"
 #include "core/toml_file.hpp"
+#include "climate/io/climate_reader.hpp"
+#include "climate/io/series_reader.hpp"
 #include "study/job_durations.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/io/criteria_reader.hpp"
@@ -37,6 +42,36 @@ void check_site_name(const std::string& name, const std::string& file, const std
   }
 }
 
+// [series_climate]: the options of climate-from-series that shape a climate (docs/sweep.md).
+climate::series::SeriesClimateOptions read_series_climate(const TomlTable& t) {
+  using namespace climate::series;
+  t.check_keys({"classes", "time_step_h", "resample", "chain", "monthly", "min_row_transitions", "min_row_exits"});
+  SeriesClimateOptions o;
+  o.class_limits_m = t.numbers("classes");
+  if (o.class_limits_m.size() < 2 || o.class_limits_m.front() != 0.0)
+    throw InputError(t.file(), t.field("classes"), "expected at least two class lower limits [m], the first 0");
+  for (std::size_t i = 1; i < o.class_limits_m.size(); ++i)
+    if (!(o.class_limits_m[i] > o.class_limits_m[i - 1]))
+      throw InputError(t.file(), t.field("classes"), fmt::format("class limits must ascend: {:g} after {:g}", o.class_limits_m[i],
+                                                                  o.class_limits_m[i - 1]));
+  if (o.class_limits_m.size() > climate::max_sea_states)
+    throw InputError(t.file(), t.field("classes"), fmt::format("more than {} classes", climate::max_sea_states));
+  if (const auto dt = t.optional_number("time_step_h")) {
+    const double seconds = *dt * 3600.0;
+    if (!(*dt >= 1.0 / 60.0 && *dt <= 744.0) || std::abs(seconds - std::round(seconds)) > 1e-6)
+      throw InputError(t.file(), t.field("time_step_h"), fmt::format("{:g} h: expected a whole number of seconds from 1/60 to 744 h", *dt));
+    o.time_step_s = std::llround(seconds);
+  }
+  if (const auto r = t.optional_string("resample")) o.resample = parse_resample_rule(*r, t.file(), t.field("resample"));
+  if (const auto c = t.optional_string("chain")) o.chain = parse_chain_estimator(*c, t.file(), t.field("chain"));
+  o.monthly = t.optional_boolean("monthly").value_or(false);
+  o.estimate.min_row_transitions = t.optional_number("min_row_transitions").value_or(o.estimate.min_row_transitions);
+  o.estimate.min_row_exits = t.optional_number("min_row_exits").value_or(o.estimate.min_row_exits);
+  if (!(o.estimate.min_row_transitions >= 0.0) || !(o.estimate.min_row_exits >= 0.0))
+    throw InputError(t.file(), "series_climate", "min_row_transitions and min_row_exits must be >= 0");
+  return o;
+}
+
 double quantile_or_nan(const jobs::DurationDistribution& d, double p) {
   try {
     return jobs::quantile_h(d, p);
@@ -49,7 +84,7 @@ double quantile_or_nan(const jobs::DurationDistribution& d, double p) {
 
 SweepSpec read_sweep(const std::string& path) {
   const TomlTable t = TomlTable::read_file(path);
-  t.check_keys({"name", "description", "study", "sites_folder", "site"});
+  t.check_keys({"name", "description", "study", "sites_folder", "site", "series_climate"});
   SweepSpec s;
   s.file = path;
   s.name = t.optional_string("name").value_or(std::filesystem::path(path).stem().string());
@@ -62,12 +97,12 @@ SweepSpec read_sweep(const std::string& path) {
                        fmt::format("vessel '{}' lies at a berth: a berth's grid belongs to its site, not to a sweep of sites",
                                    s.study.vessels[v].name));
   std::set<std::string> names;
-  const auto add = [&](std::string name, std::string climate, std::string where) {
+  const auto add = [&](std::string name, std::string climate, std::string series, std::string where) {
     if (s.sites.size() >= max_sweep_sites)
       throw InputError(path, where, fmt::format("more than {} sites; split the sweep", max_sweep_sites));
     check_site_name(name, path, where + ".name");
     if (!names.insert(name).second) throw InputError(path, where + ".name", "site '" + name + "' is named twice");
-    s.sites.push_back({std::move(name), std::move(climate), std::move(where)});
+    s.sites.push_back({std::move(name), std::move(climate), std::move(series), std::move(where)});
   };
   if (auto folder = t.optional_string("sites_folder")) {
     // Every sub-folder holding a climate.toml, in name order (so the rows do not depend on the
@@ -80,16 +115,80 @@ SweepSpec read_sweep(const std::string& path) {
       if (e.is_directory(ec) && std::filesystem::exists(e.path() / "climate.toml", ec)) found.push_back(e.path().filename().string());
     if (ec) throw InputError(path, t.field("sites_folder"), "cannot list " + root + ": " + ec.message());
     std::sort(found.begin(), found.end());
-    for (const auto& f : found) add(f, (std::filesystem::path(root) / f).string(), t.field("sites_folder") + " " + f);
+    for (const auto& f : found) add(f, (std::filesystem::path(root) / f).string(), "", t.field("sites_folder") + " " + f);
   }
   const auto sites = t.tables("site");
   for (std::size_t i = 0; i < sites.size(); ++i) {
     const TomlTable& site = sites[i];
-    site.check_keys({"name", "climate"});
-    add(site.string("name"), site.resolve(site.string("climate")), fmt::format("site[{}]", i));
+    site.check_keys({"name", "climate", "series"});
+    const std::string where = fmt::format("site[{}]", i);
+    const auto climate = site.optional_string("climate"), series = site.optional_string("series");
+    if (climate.has_value() == series.has_value())
+      throw InputError(path, where, "give a site either a climate (a climate folder) or a series (a series manifest), not both or neither");
+    add(site.string("name"), climate ? site.resolve(*climate) : std::string(), series ? site.resolve(*series) : std::string(), where);
   }
   if (s.sites.empty()) throw InputError(path, "site", "no sites: give [[site]] entries or sites_folder");
+  const bool any_series = std::any_of(s.sites.begin(), s.sites.end(), [](const SweepSite& x) { return !x.series.empty(); });
+  if (const auto table = t.optional_table("series_climate")) {
+    if (!any_series) throw InputError(path, "series_climate", "no site is a series: remove [series_climate]");
+    s.series_climate = read_series_climate(*table);
+  } else if (any_series) {
+    throw InputError(path, "series_climate", "series sites need [series_climate] (at least its classes) to become climates");
+  }
   return s;
+}
+
+ScratchFolder::~ScratchFolder() {
+  if (path_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);  // nothing to report from a destructor; the folder is the system's temporary one
+}
+
+const std::string& ScratchFolder::create() {
+  static std::atomic<std::uint64_t> counter{0};
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::temp_directory_path(ec);
+  if (ec) throw std::runtime_error("no temporary folder for a series site's climate: " + ec.message());
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path p = root / fmt::format("workability-sweep-{}-{}", ::getpid(), counter++);
+    if (fs::create_directory(p, ec)) {
+      path_ = p.string();
+      return path_;
+    }
+  }
+  throw std::runtime_error(fmt::format("cannot create a folder under {} for a series site's climate", root.string()));
+}
+
+JobClimate site_job_climate(const SweepSpec& spec, const SweepSite& site, ScratchFolder& scratch) {
+  if (site.series.empty()) return read_job_climate(site.climate, spec.file, site.where + ".climate");
+  using namespace climate::series;
+  // As climate-from-series --input SITE.toml does it (docs/formats/time_series.md), with the
+  // options of [series_climate]: the manifest names the file, its format and its columns.
+  const SeriesManifest manifest = read_series_manifest(site.series);
+  SeriesReadOptions read;
+  read.columns = manifest.columns;
+  read.step_s = manifest.step_s;
+  // The job's limit lies on each step's Tz (docs/method.md, "Job limits on series climates"); a
+  // Tp column is not taken for it, since Tz/Tp depends on the spectrum's shape.
+  if (read.columns.tz.empty())
+    throw InputError(site.series, "tz_column", "the series names no Tz column: the vessel's job limit is placed at each step's Tz");
+  const TimeSeries series = manifest.format == SeriesFormat::ndbc ? read_ndbc(manifest.file, read) : read_csv_series(manifest.file, read);
+  SeriesClimateOptions options = *spec.series_climate;
+  options.name = site.name;
+  options.scatter_period = read.columns.tz.empty() ? PeriodKind::tp : PeriodKind::tz;
+  options.provenance = fmt::format("read as {} with Hs '{}', Tz '{}', Tp '{}'", to_string(manifest.format), read.columns.hs,
+                                   read.columns.tz.empty() ? "-" : read.columns.tz, read.columns.tp.empty() ? "-" : read.columns.tp);
+  options.source_note = fmt::format("site {} of sweep {}, from the series manifest {}", site.name, spec.file, site.series);
+  const SeriesClimateEstimate estimate = estimate_series_climate(series, options);
+  if (estimate.class_period_s.empty())
+    throw InputError(site.series, "tz_column", "the series has no Tz values: the vessel's job limit is placed at each step's Tz");
+  const std::string& folder = scratch.create();
+  OutputFolder out(folder);  // written as climate-from-series writes its folder
+  for (const auto& [name, text] : series_climate_files(estimate)) out.add(name, text);
+  for (const auto& note : estimate.notes) out.note(note);
+  out.commit();
+  return read_job_climate(folder, spec.file, site.where + ".series");
 }
 
 SweepVessels sweep_vessels(const SweepSpec& spec, const Progress& progress) {
@@ -107,6 +206,15 @@ SweepVessels sweep_vessels(const SweepSpec& spec, const Progress& progress) {
                                     operability::to_string(vs.heading_policy)));
   }
   v.notes.push_back(fmt::format("the study's own job climate ({}) is replaced by each site's", study.job_climate));
+  if (spec.series_climate) {
+    const auto& o = *spec.series_climate;
+    const auto n = std::count_if(spec.sites.begin(), spec.sites.end(), [](const SweepSite& x) { return !x.series.empty(); });
+    v.notes.push_back(fmt::format(
+        "{} sites are series, each made a climate as climate-from-series makes it ([series_climate]: Hs classes {} m, {}, {} chain{}); "
+        "class periods are the series' mean Tz per class, and each job's chain at its limits is counted from the series",
+        n, fmt::join(o.class_limits_m, ","), o.time_step_s > 0 ? fmt::format("{:g} h steps", static_cast<double>(o.time_step_s) / 3600.0) : "the series' own step",
+        climate::series::to_string(o.chain), o.monthly ? ", monthly chains" : ""));
+  }
   return v;
 }
 
@@ -122,7 +230,8 @@ std::vector<SiteOutcome> sweep_sites(const SweepSpec& spec, const SweepVessels& 
     const std::size_t i = sites[k];
     SiteOutcome& o = out[k];
     try {
-      const JobClimate climate = read_job_climate(spec.sites[i].climate, spec.file, spec.sites[i].where + ".climate");
+      ScratchFolder scratch;  // a series site's climate, until the site is done
+      const JobClimate climate = site_job_climate(spec, spec.sites[i], scratch);
       const std::vector<double> periods = job_limit_periods(climate);
       for (std::size_t v = 0; v < study.vessels.size(); ++v) {
         const VesselResponses& r = vessels.responses[v];

@@ -7,11 +7,15 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "climate/io/series_climate.hpp"
+
 #include "core/progress.hpp"
 #include "jobs/job_runs.hpp"
+#include "study/job_durations.hpp"
 #include "study/study_spec.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/criteria.hpp"
@@ -25,7 +29,8 @@ inline constexpr std::size_t max_sweep_sites = 100'000;
 
 struct SweepSite {
   std::string name;     ///< 1..64 characters of A-Z a-z 0-9 . _ - (it becomes a CSV cell)
-  std::string climate;  ///< climate folder with a chain (docs/formats/climate.md), resolved
+  std::string climate;  ///< climate folder with a chain (docs/formats/climate.md), resolved; "" for a series site
+  std::string series;   ///< series manifest (docs/formats/time_series.md, "Series manifest"), resolved; "" for a climate site
   std::string where;    ///< the sweep file's field it came from, for messages
 };
 
@@ -34,12 +39,37 @@ struct SweepSpec {
   std::string file;                ///< the sweep file
   StudySpec study;                 ///< vessels, criteria, headings, spectrum and [job]
   std::vector<SweepSite> sites;
+  /// How series sites become climates ([series_climate], docs/sweep.md): the options of
+  /// climate-from-series; given exactly when some site is a series.
+  std::optional<climate::series::SeriesClimateOptions> series_climate;
 };
+
+/// A folder for one site's climate made from its series, removed with everything in it when
+/// this goes out of scope (so a series site leaves nothing behind, whichever way it ends).
+class ScratchFolder {
+ public:
+  ScratchFolder() = default;
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+  ~ScratchFolder();
+  /// Creates the folder under the system's temporary folder; its path.
+  const std::string& create();
+ private:
+  std::string path_;
+};
+
+/// The job climate of one site: a climate site's folder read, or a series site's series
+/// estimated as `workability climate-from-series` does it with the sweep's [series_climate]
+/// (it must have a Tz column: the job's limit lies on each step's Tz) and written to `scratch`, which must
+/// outlive the climate (its chain at the job's limits is counted from the series written there).
+/// InputError naming the site's file and field.
+[[nodiscard]] JobClimate site_job_climate(const SweepSpec& spec, const SweepSite& site, ScratchFolder& scratch);
 
 /// Reads a sweep file (docs/sweep.md, "The sweep file"). InputError naming the file and field:
 /// unknown keys, a study without [job], berthed vessels (their grids are per berth, not per
-/// site), a site without a name or climate, names that are not plain or not unique, more than
-/// max_sweep_sites sites, none at all.
+/// site), a site without a name or with neither or both of climate and series, names that are
+/// not plain or not unique, series sites without [series_climate] (or the table without them),
+/// bad class limits or time step, more than max_sweep_sites sites, none at all.
 [[nodiscard]] SweepSpec read_sweep(const std::string& path);
 
 /// One job run of one vessel at one heading and site.

@@ -3,9 +3,15 @@
 // from a study file written per site), a bad site is reported and the others complete, and the
 // rows do not depend on the thread count.
 #include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
+#include "climate/io/series_climate.hpp"
+#include "climate/io/series_reader.hpp"
 #include "study/run_study.hpp"
 #include "study/sweep.hpp"
 #include "study/vessel_responses.hpp"
@@ -81,6 +87,86 @@ TEST(Sweep, AFileWithBadSiteNamesOrNoSitesIsRefused) {
   EXPECT_NE(refuse("path", "study = \"study.toml\"\n[[site]]\nname = \"../x\"\nclimate = \"c\"\n").find("site[0].name"), std::string::npos);
   EXPECT_NE(refuse("none", "study = \"study.toml\"\n").find("no sites"), std::string::npos);
   EXPECT_NE(refuse("unknown", "study = \"study.toml\"\nsites = 3\n" + site).find("sites"), std::string::npos);
+}
+
+TEST(Sweep, ASeriesSiteGivesTheRowsOfItsClimateFolderAndLeavesNothingBehind) {
+  // The NORA3 record of 2000 as a series site, against the same record made a climate folder
+  // first (as `climate-from-series --input nora3.toml --classes ... --dt 2h --monthly` writes it)
+  // and swept as a climate site; replay runs from the series too.
+  const std::string record = "metocean/NORA3_wind_wave_lon1.32_lat53.324_20000101_20001231.csv";
+  WORKABILITY_REQUIRE_SHARED(record);
+  namespace series = wk::climate::series;
+  const auto dir = wk::test::temporary_folder("sweep_series");
+  const std::string root = wk::test::source_dir().string();
+  std::string study = study_text(root + "/climates/northsea-marin1986");
+  study.replace(study.find("method = \"exact\""), 16, "method = \"exact+replay\"");
+  wk::test::write_file(dir / "study.toml", study);
+  wk::test::write_file(dir / "nora3.toml", "file = \"" + (wk::test::shared_data() / record).string() +
+                                               "\"\nhs_column = \"hs\"\ntz_column = \"tm2\"\ntp_column = \"tp\"\n");
+  wk::test::write_file(dir / "broken.toml", "file = \"" + (dir / "absent.csv").string() + "\"\nhs_column = \"hs\"\ntz_column = \"tm2\"\n");
+  wk::test::write_file(dir / "tp-only.toml", "file = \"" + (wk::test::shared_data() / record).string() +
+                                                 "\"\nhs_column = \"hs\"\ntp_column = \"tp\"\n");
+  const std::string classes = "classes = [0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]\n";
+  wk::test::write_file(dir / "sweep.toml", "study = \"study.toml\"\n[series_climate]\n" + classes +
+                                               "time_step_h = 2\nmonthly = true\n"
+                                               "[[site]]\nname = \"nora3\"\nseries = \"nora3.toml\"\n"
+                                               "[[site]]\nname = \"broken\"\nseries = \"broken.toml\"\n"
+                                               "[[site]]\nname = \"tp-only\"\nseries = \"tp-only.toml\"\n");
+  const st::SweepSpec spec = st::read_sweep((dir / "sweep.toml").string());
+  ASSERT_TRUE(spec.series_climate.has_value());
+  const st::SweepResult r = st::run_sweep(spec, 2, wk::Progress{true});
+  ASSERT_EQ(r.failures.size(), 2u);
+  EXPECT_NE(r.failures[0].reason.find("absent.csv"), std::string::npos) << r.failures[0].reason;
+  // Tp is not taken for Tz: the site fails, naming its manifest.
+  EXPECT_NE(r.failures[1].reason.find("tp-only.toml: tz_column: the series names no Tz column"), std::string::npos)
+      << r.failures[1].reason;
+  ASSERT_EQ(r.rows.size(), 4u);  // 2 headings x (exact, replay)
+
+  // The climate folder, written from the same record and options by the stage climate-from-series uses.
+  series::SeriesReadOptions read;
+  read.columns.hs = "hs";
+  read.columns.tz = "tm2";
+  read.columns.tp = "tp";
+  series::SeriesClimateOptions options = *spec.series_climate;
+  options.name = "nora3";
+  const auto estimate = series::estimate_series_climate(series::read_csv_series((wk::test::shared_data() / record).string(), read), options);
+  std::filesystem::create_directories(dir / "nora3-climate");
+  for (const auto& [name, text] : series::series_climate_files(estimate)) wk::test::write_file(dir / "nora3-climate" / name, text);
+  wk::test::write_file(dir / "folder.toml", "study = \"study.toml\"\n[[site]]\nname = \"nora3\"\nclimate = \"nora3-climate\"\n");
+  const st::SweepResult f = st::run_sweep(st::read_sweep((dir / "folder.toml").string()), 2, wk::Progress{true});
+  ASSERT_EQ(f.rows.size(), r.rows.size());
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    EXPECT_EQ(r.rows[i].method, f.rows[i].method);
+    EXPECT_DOUBLE_EQ(r.rows[i].mean_h, f.rows[i].mean_h) << i;
+    EXPECT_DOUBLE_EQ(r.rows[i].p90_h, f.rows[i].p90_h) << i;
+    EXPECT_DOUBLE_EQ(r.rows[i].job_limit_hs_m, f.rows[i].job_limit_hs_m) << i;
+  }
+  EXPECT_GT(r.rows[0].mean_h, 120.0);
+  // Every scratch folder of this process is gone.
+  const std::string prefix = "workability-sweep-" + std::to_string(::getpid()) + "-";
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    EXPECT_NE(e.path().filename().string().rfind(prefix, 0), 0u) << e.path();
+}
+
+TEST(Sweep, SeriesSitesAndTheirOptionsAreRefusedWhenIncomplete) {
+  const auto dir = wk::test::temporary_folder("sweep_series_refused");
+  const std::string root = wk::test::source_dir().string();
+  wk::test::write_file(dir / "study.toml", study_text(root + "/climates/northsea-marin1986"));
+  const auto refuse = [&](const std::string& name, const std::string& text) {
+    wk::test::write_file(dir / (name + ".toml"), "study = \"study.toml\"\n" + text);
+    return wk::test::input_error_message([&] { (void)st::read_sweep((dir / (name + ".toml")).string()); });
+  };
+  const std::string series_site = "[[site]]\nname = \"a\"\nseries = \"a.toml\"\n";
+  const std::string climate_site = "[[site]]\nname = \"b\"\nclimate = \"" + root + "/climates/northsea-marin1986\"\n";
+  EXPECT_NE(refuse("both", "[[site]]\nname = \"a\"\nseries = \"a.toml\"\nclimate = \"c\"\n").find("not both or neither"), std::string::npos);
+  EXPECT_NE(refuse("neither", "[[site]]\nname = \"a\"\n").find("not both or neither"), std::string::npos);
+  EXPECT_NE(refuse("no-options", series_site).find("need [series_climate]"), std::string::npos);
+  EXPECT_NE(refuse("no-series", "[series_climate]\nclasses = [0, 1]\n" + climate_site).find("no site is a series"), std::string::npos);
+  EXPECT_NE(refuse("first", "[series_climate]\nclasses = [0.5, 1]\n" + series_site).find("series_climate.classes"), std::string::npos);
+  EXPECT_NE(refuse("order", "[series_climate]\nclasses = [0, 2, 1]\n" + series_site).find("must ascend"), std::string::npos);
+  EXPECT_NE(refuse("step", "[series_climate]\nclasses = [0, 1]\ntime_step_h = 0\n" + series_site).find("time_step_h"), std::string::npos);
+  EXPECT_NE(refuse("key", "[series_climate]\nclasses = [0, 1]\ndt = 2\n" + series_site).find("dt"), std::string::npos);
+  EXPECT_NE(refuse("chain", "[series_climate]\nclasses = [0, 1]\nchain = \"bayes\"\n" + series_site).find("bayes"), std::string::npos);
 }
 
 TEST(Sweep, TheRollCacheIsBoundedAndGivesTheSameRaosAfterItIsEmptied) {
