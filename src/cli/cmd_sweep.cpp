@@ -1,6 +1,6 @@
 // workability sweep SWEEP.toml [--threads N] [--precision full] --out OUT
-// One study's vessels and job over many sites (docs/sweep.md): OUT/sweep_results.csv,
-// OUT/sweep_sites.csv, OUT/sweep_errors.csv. A failed site does not stop the sweep; the exit
+// One study's vessels and job or operation over many sites (docs/sweep.md): OUT/sweep_results.csv,
+// OUT/sweep_sites.csv, OUT/sweep_operation_results.csv, OUT/sweep_errors.csv. A failed site does not stop the sweep; the exit
 // status is then 4 (docs/sweep.md, "Exit status").
 #include <fmt/format.h>
 
@@ -25,10 +25,7 @@ void run_sweep_command(const SweepOptions& o, const workability::Progress& progr
   const study::SweepSpec spec = study::read_sweep(o.file);
   const study::SweepResult result = study::run_sweep(spec, o.threads, progress);
   OutputFolder out(o.out);
-  out.add("sweep_results.csv", report::format_sweep_results(result, precision));
-  out.add("sweep_sites.csv", report::format_sweep_sites(result, precision));
-  out.add("sweep_errors.csv", report::format_sweep_errors(result));
-  for (const auto& n : result.notes) out.note(n);
+  report::add_sweep_tables(spec, result, out, precision);
   out.commit();
   progress.say(fmt::format("sweep: {} sites x {} vessels in {:.1f} s: {} rows, {} failed sites; written to {}", spec.sites.size(),
                            spec.study.vessels.size(), result.wall_s, result.rows.size(), result.failures.size(), o.out));
@@ -37,7 +34,7 @@ void run_sweep_command(const SweepOptions& o, const workability::Progress& progr
 }
 
 const bool registered = workability::cli::register_command(
-    "sweep", "One study's vessels and job over many sites: long-format durations, a per-site summary, failed sites listed",
+    "sweep", "One study's vessels and job or operation over many sites: long-format durations, a per-site summary, failed sites listed",
     [](CLI::App& sub, const workability::cli::GlobalOptions& globals) -> std::function<void()> {
       auto o = std::make_shared<SweepOptions>();
       sub.add_option("file", o->file, "Sweep file (docs/sweep.md)")->required();

@@ -74,6 +74,17 @@ std::string encode(const std::vector<std::size_t>& sites, const std::vector<stud
       for (double v : {r.mean_h, r.p10_h, r.p50_h, r.p90_h, r.unresolved_tail, r.job_limit_hs_m}) put(b, v);
       put_text(b, r.limit_criterion);
     }
+    put(b, static_cast<std::uint64_t>(outcomes[k].operation_rows.size()));
+    for (const auto& r : outcomes[k].operation_rows) {
+      put(b, static_cast<std::uint64_t>(r.site));
+      put(b, static_cast<std::uint64_t>(r.vessel));
+      put(b, r.start_month);
+      put(b, static_cast<std::int32_t>(r.method));
+      put(b, static_cast<std::int32_t>(r.rule));
+      for (double v : {r.mean_h, r.p10_h, r.p50_h, r.p90_h, r.failed, r.unresolved}) put(b, v);
+      put(b, static_cast<std::uint64_t>(r.step_limit_hs_m.size()));
+      for (double v : r.step_limit_hs_m) put(b, v);
+    }
   }
   return b;
 }
@@ -102,6 +113,24 @@ void decode(const std::string& b, std::vector<study::SiteOutcome>& all) {
       r.job_limit_hs_m = in.get<double>();
       r.limit_criterion = in.text();
       o.rows.push_back(std::move(r));
+    }
+    const auto operation_rows = in.get<std::uint64_t>();
+    for (std::uint64_t j = 0; j < operation_rows; ++j) {
+      study::SweepOperationRow r;
+      r.site = in.get<std::uint64_t>();
+      r.vessel = in.get<std::uint64_t>();
+      r.start_month = in.get<unsigned>();
+      r.method = static_cast<operations::OperationMethod>(in.get<std::int32_t>());
+      r.rule = static_cast<operations::WindowRule>(in.get<std::int32_t>());
+      r.mean_h = in.get<double>();
+      r.p10_h = in.get<double>();
+      r.p50_h = in.get<double>();
+      r.p90_h = in.get<double>();
+      r.failed = in.get<double>();
+      r.unresolved = in.get<double>();
+      const auto steps = in.get<std::uint64_t>();
+      for (std::uint64_t q = 0; q < steps; ++q) r.step_limit_hs_m.push_back(in.get<double>());
+      o.operation_rows.push_back(std::move(r));
     }
   }
 }
@@ -162,10 +191,7 @@ int run(int argc, char** argv, int rank, int size) {
     for (const auto& p : parts) decode(p, all);
     const study::SweepResult result = study::assemble_sweep(spec, vessels, std::move(all));
     OutputFolder folder(out);
-    folder.add("sweep_results.csv", report::format_sweep_results(result, precision));
-    folder.add("sweep_sites.csv", report::format_sweep_sites(result, precision));
-    folder.add("sweep_errors.csv", report::format_sweep_errors(result));
-    for (const auto& n : result.notes) folder.note(n);
+    report::add_sweep_tables(spec, result, folder, precision);
     folder.commit();
     progress.say(fmt::format("sweep-mpi: {} sites on {} ranks: {} rows, {} failed sites; written to {}", spec.sites.size(), size,
                              result.rows.size(), result.failures.size(), out));

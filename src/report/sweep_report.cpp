@@ -4,6 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <vector>
+
+#include "operations/operation.hpp"
 
 namespace workability::report {
 
@@ -84,6 +88,34 @@ std::string format_sweep_errors(const study::SweepResult& r) {
     w.end_row();
   }
   return w.text();
+}
+
+std::string format_sweep_operation_results(const study::SweepSpec& spec, const study::SweepResult& r, csv::Precision precision) {
+  std::vector<std::string> header{"site", "vessel", "start_month", "method", "window_rule", "mean_h", "p10_h", "p50_h", "p90_h",
+                                  "failed_pct", "unresolved_pct"};
+  for (const auto& s : spec.study.operation->operation.steps)
+    if (s.kind != operations::StepKind::wait) header.push_back(operations::column_name(s.name) + "_limit_hs_m");
+  csv::Writer w(header, precision);
+  for (const auto& row : r.operation_rows) {
+    w.cell(r.site_names[row.site]).cell(cell_text(r.vessel_names[row.vessel])).cell(month_text(row.start_month));
+    w.cell(operations::to_string(row.method)).cell(operations::to_string(row.rule));
+    w.cell(finite(row.mean_h)).cell(finite(row.p10_h)).cell(finite(row.p50_h)).cell(finite(row.p90_h));
+    w.cell(100.0 * row.failed);
+    w.cell(row.method == operations::OperationMethod::monte_carlo ? std::nullopt : std::optional<double>(100.0 * row.unresolved));
+    for (const double limit : row.step_limit_hs_m) w.cell(finite(limit));
+    w.end_row();
+  }
+  return w.text();
+}
+
+void add_sweep_tables(const study::SweepSpec& spec, const study::SweepResult& r, OutputFolder& out, csv::Precision precision) {
+  if (!spec.study.job_climate.empty()) {
+    out.add("sweep_results.csv", format_sweep_results(r, precision));
+    out.add("sweep_sites.csv", format_sweep_sites(r, precision));
+  }
+  if (spec.study.operation) out.add("sweep_operation_results.csv", format_sweep_operation_results(spec, r, precision));
+  out.add("sweep_errors.csv", format_sweep_errors(r));
+  for (const auto& n : r.notes) out.note(n);
 }
 
 }  // namespace workability::report

@@ -97,9 +97,9 @@ void note_equal_job_limits(StudyResult& r) {
     }
 }
 
-// The study's operation for one vessel: `base` (the operation with its table limits looked up)
-// with its limit_from = "vessel" steps at this vessel's limits, the weather at all of them,
-// and the runs asked.
+
+}  // namespace
+
 OperationResult vessel_operation(const OperationSpec& os, const operations::Operation& base, const JobClimate& oc,
                                  const std::string& vessel, const std::optional<operability::LimitTable>& vessel_limits,
                                  const std::string& study_file, const Progress& progress, std::vector<std::string>& notes) {
@@ -126,8 +126,6 @@ OperationResult vessel_operation(const OperationSpec& os, const operations::Oper
     for (const auto& n : run.notes) notes.push_back(fmt::format("{}: operation: {}", vessel, n));
   return r;
 }
-
-}  // namespace
 
 StudyResult run_study(const StudySpec& spec, const Progress& progress) {
   StudyResult result;

@@ -41,6 +41,14 @@ struct OperationResult {
   std::vector<operations::OperationRun> runs;  ///< by start month, then method
 };
 
+/// The study's operation for one vessel: `base` (the operation with its table limits looked up)
+/// with its limit_from = "vessel" steps at this vessel's limits (`vessel_limits`, on the
+/// operation climate's periods; needed when operations::needs_vessel_limits), the weather at all
+/// of them on `climate`, and the runs asked; what the reader should know goes to `notes`.
+[[nodiscard]] OperationResult vessel_operation(const OperationSpec& os, const operations::Operation& base, const JobClimate& climate,
+                                               const std::string& vessel, const std::optional<operability::LimitTable>& vessel_limits,
+                                               const std::string& study_file, const Progress& progress, std::vector<std::string>& notes);
+
 struct VesselResult {
   std::string name;
   std::optional<operability::LimitTable> scatter_limits;  ///< periods: the scatter's Tz centres

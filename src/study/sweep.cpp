@@ -23,7 +23,9 @@
 #include "core/toml_file.hpp"
 #include "climate/io/climate_reader.hpp"
 #include "climate/io/series_reader.hpp"
+#include "operations/step_limits.hpp"
 #include "study/job_durations.hpp"
+#include "study/run_study.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/io/criteria_reader.hpp"
 
@@ -89,8 +91,9 @@ SweepSpec read_sweep(const std::string& path) {
   s.file = path;
   s.name = t.optional_string("name").value_or(std::filesystem::path(path).stem().string());
   s.study = read_study(t.resolve(t.string("study")));
-  if (s.study.job_climate.empty())
-    throw InputError(path, t.field("study"), "the study has no [job]: a sweep runs the study's job at every site");
+  if (s.study.job_climate.empty() && !s.study.operation)
+    throw InputError(path, t.field("study"),
+                     "the study has neither [job] nor [operation]: a sweep runs the study's job or operation at every site");
   for (std::size_t v = 0; v < s.study.vessels.size(); ++v)
     if (!s.study.vessels[v].berth.empty())
       throw InputError(path, t.field("study"),
@@ -205,7 +208,11 @@ SweepVessels sweep_vessels(const SweepSpec& spec, const Progress& progress) {
       v.notes.push_back(fmt::format("{}: its heading policy ({}) is not applied: a sweep reports every heading", vs.name,
                                     operability::to_string(vs.heading_policy)));
   }
-  v.notes.push_back(fmt::format("the study's own job climate ({}) is replaced by each site's", study.job_climate));
+  if (!study.job_climate.empty())
+    v.notes.push_back(fmt::format("the study's own job climate ({}) is replaced by each site's", study.job_climate));
+  if (study.operation)
+    v.notes.push_back(fmt::format("the study's operation '{}' runs at every site on the site's climate, which replaces its own ({})",
+                                  study.operation->operation.name, study.operation->climate));
   if (spec.series_climate) {
     const auto& o = *spec.series_climate;
     const auto n = std::count_if(spec.sites.begin(), spec.sites.end(), [](const SweepSite& x) { return !x.series.empty(); });
@@ -233,21 +240,50 @@ std::vector<SiteOutcome> sweep_sites(const SweepSpec& spec, const SweepVessels& 
       ScratchFolder scratch;  // a series site's climate, until the site is done
       const JobClimate climate = site_job_climate(spec, spec.sites[i], scratch);
       const std::vector<double> periods = job_limit_periods(climate);
+      // The operation's table limits depend on the site's states only: looked up once per site.
+      std::optional<operations::Operation> operation;
+      std::vector<std::string> notes;  // a sweep's notes are the sweep's; per-site notes are not kept
+      if (study.operation) {
+        operation = study.operation->operation;
+        (void)operations::resolve_table_limits(*operation, climate.climate.states, study.operation->file);
+      }
       for (std::size_t v = 0; v < study.vessels.size(); ++v) {
         const VesselResponses& r = vessels.responses[v];
-        const operability::LimitTable table =
-            operability::limiting_hs(r.raos, vessels.sets[v], study.heading_rad, periods, study.limits, r.models, r.sea_state_raos);
-        const std::vector<HeadingJob> jobs = job_durations(study.job, climate, table, spec.file, std::nullopt, 1);
-        for (const HeadingJob& h : jobs)
-          for (const jobs::JobRun& run : h.runs)
-            o.rows.push_back({i, v, h.heading_rad * 180.0 / std::numbers::pi, run.start_month, run.method, run.mean_h,
-                              quantile_or_nan(run.distribution, 0.1), quantile_or_nan(run.distribution, 0.5),
-                              quantile_or_nan(run.distribution, 0.9), run.unresolved_tail,
-                              h.unlimited ? std::numeric_limits<double>::quiet_NaN() : h.limit.stop_hs_m,
-                              h.unlimited ? std::string() : h.limit_criterion});
+        std::optional<operability::LimitTable> table;
+        if (!study.job_climate.empty() || (operation && operations::needs_vessel_limits(*operation)))
+          table = operability::limiting_hs(r.raos, vessels.sets[v], study.heading_rad, periods, study.limits, r.models, r.sea_state_raos);
+        if (!study.job_climate.empty()) {
+          const std::vector<HeadingJob> jobs = job_durations(study.job, climate, *table, spec.file, std::nullopt, 1);
+          for (const HeadingJob& h : jobs)
+            for (const jobs::JobRun& run : h.runs)
+              o.rows.push_back({i, v, h.heading_rad * 180.0 / std::numbers::pi, run.start_month, run.method, run.mean_h,
+                                quantile_or_nan(run.distribution, 0.1), quantile_or_nan(run.distribution, 0.5),
+                                quantile_or_nan(run.distribution, 0.9), run.unresolved_tail,
+                                h.unlimited ? std::numeric_limits<double>::quiet_NaN() : h.limit.stop_hs_m,
+                                h.unlimited ? std::string() : h.limit_criterion});
+        }
+        if (operation) {
+          const OperationResult op =
+              vessel_operation(*study.operation, *operation, climate, study.vessels[v].name, table, spec.file, Progress{true}, notes);
+          for (const operations::OperationRun& run : op.runs) {
+            const jobs::DurationDistribution completed = operations::conditional(run.distribution);
+            double mass = 0.0;
+            for (const double x : run.distribution.completed.pmf) mass += x;
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            o.operation_rows.push_back({i, v, run.start_month, run.method, run.rule, mass > 0.0 ? run.mean_h : nan,
+                                        mass > 0.0 ? quantile_or_nan(completed, 0.1) : nan,
+                                        mass > 0.0 ? quantile_or_nan(completed, 0.5) : nan,
+                                        mass > 0.0 ? quantile_or_nan(completed, 0.9) : nan, run.distribution.failed, run.unresolved,
+                                        {}});
+            for (const auto& step : op.operation.steps)
+              if (step.kind != operations::StepKind::wait)
+                o.operation_rows.back().step_limit_hs_m.push_back(std::isfinite(step.limit_hs_m) ? step.limit_hs_m : nan);
+          }
+        }
       }
     } catch (const InputError& e) {
       o.rows.clear();
+      o.operation_rows.clear();
       o.failure = e.what();
     }
     const std::size_t count = ++done;
@@ -293,6 +329,7 @@ SweepResult assemble_sweep(const SweepSpec& spec, const SweepVessels& vessels, s
     }
   for (std::size_t i = 0; i < n; ++i) {
     for (auto& r : outcomes[i].rows) out.rows.push_back(std::move(r));
+    for (auto& r : outcomes[i].operation_rows) out.operation_rows.push_back(r);
     if (!outcomes[i].failure.empty()) out.failures.push_back({i, outcomes[i].failure});
   }
   if (!out.failures.empty())

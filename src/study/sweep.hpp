@@ -15,6 +15,7 @@
 
 #include "core/progress.hpp"
 #include "jobs/job_runs.hpp"
+#include "operations/operation_runs.hpp"
 #include "study/job_durations.hpp"
 #include "study/study_spec.hpp"
 #include "study/vessel_responses.hpp"
@@ -66,7 +67,7 @@ class ScratchFolder {
 [[nodiscard]] JobClimate site_job_climate(const SweepSpec& spec, const SweepSite& site, ScratchFolder& scratch);
 
 /// Reads a sweep file (docs/sweep.md, "The sweep file"). InputError naming the file and field:
-/// unknown keys, a study without [job], berthed vessels (their grids are per berth, not per
+/// unknown keys, a study with neither [job] nor [operation], berthed vessels (their grids are per berth, not per
 /// site), a site without a name or with neither or both of climate and series, names that are
 /// not plain or not unique, series sites without [series_climate] (or the table without them),
 /// bad class limits or time step, more than max_sweep_sites sites, none at all.
@@ -84,6 +85,21 @@ struct SweepRow {
   std::string limit_criterion;   ///< the criterion governing there ("" when unlimited)
 };
 
+/// One run of the study's [operation] for one vessel at one site (docs/sweep.md, "Operations").
+struct SweepOperationRow {
+  std::size_t site = 0, vessel = 0;
+  unsigned start_month = 0;  ///< 0: the chain of all months
+  operations::OperationMethod method = operations::OperationMethod::exact;
+  operations::WindowRule rule = operations::WindowRule::current_state;
+  /// Of the completed operations [h]; NaN where none completed or the quantile lies in the tail.
+  double mean_h = 0.0, p10_h = 0.0, p50_h = 0.0, p90_h = 0.0;
+  double failed = 0.0;      ///< P(a window step was cut off and the operation failed) [-]
+  double unresolved = 0.0;  ///< exact: mass beyond the horizon; replay: share censored [-]
+  /// Per weather-limited step (not `wait`), in order: the Hs limit it took at this site [m];
+  /// NaN where no criterion limits it.
+  std::vector<double> step_limit_hs_m;
+};
+
 struct SiteFailure {
   std::size_t site = 0;
   std::string reason;  ///< the InputError's one line
@@ -92,6 +108,7 @@ struct SiteFailure {
 struct SweepResult {
   std::vector<std::string> site_names, vessel_names;
   std::vector<SweepRow> rows;            ///< by site, then vessel, heading, start month, method
+  std::vector<SweepOperationRow> operation_rows;  ///< with [operation]: by site, then vessel, start month, method
   std::vector<SiteFailure> failures;     ///< by site
   std::vector<std::string> notes;
   double wall_s = 0.0;
@@ -108,6 +125,7 @@ struct SweepVessels {
 /// What one site gave: its rows (by vessel, heading, start month, method) or why it failed.
 struct SiteOutcome {
   std::vector<SweepRow> rows;
+  std::vector<SweepOperationRow> operation_rows;
   std::string failure;  ///< the InputError's one line; empty when the site ran
 };
 

@@ -169,6 +169,47 @@ TEST(Sweep, SeriesSitesAndTheirOptionsAreRefusedWhenIncomplete) {
   EXPECT_NE(refuse("chain", "[series_climate]\nclasses = [0, 1]\nchain = \"bayes\"\n" + series_site).find("bayes"), std::string::npos);
 }
 
+TEST(Sweep, AnOperationRunsAtEverySiteAsTheStudyRunsItThere) {
+  // A study with [operation] and no [job]: at each site, each vessel's operation rows are the
+  // study's own with that site as its operation climate, step limits included.
+  const auto dir = wk::test::temporary_folder("sweep_operation");
+  const std::string root = wk::test::source_dir().string();
+  const auto study_with = [&](const std::string& climate) {
+    return "name = \"sweep-operation\"\ncriteria = \"" + root + "/criteria/marin-dsv-motions.toml\"\nheadings_deg = [180, 150]\n"
+           "[spectrum]\nshape = \"pierson-moskowitz\"\n[[vessel]]\nname = \"dsv-80\"\nfolder = \"" + root + "/vessels/dsv-80\"\n"
+           "[operation]\nclimate = \"" + climate + "\"\nfile = \"" + root + "/operations/dsv-lift-and-dive.toml\"\nmethod = \"exact\"\n";
+  };
+  const std::string marin = root + "/climates/northsea-marin1986", nora3 = root + "/climates/northsea-nora3-2000";
+  wk::test::write_file(dir / "study.toml", study_with(marin));
+  wk::test::write_file(dir / "sweep.toml", "study = \"study.toml\"\n[[site]]\nname = \"marin\"\nclimate = \"" + marin +
+                                               "\"\n[[site]]\nname = \"nora3\"\nclimate = \"" + nora3 + "\"\n");
+  const st::SweepSpec spec = st::read_sweep((dir / "sweep.toml").string());
+  const st::SweepResult r = st::run_sweep(spec, 2, wk::Progress{true});
+  EXPECT_TRUE(r.rows.empty());
+  ASSERT_TRUE(r.failures.empty()) << r.failures[0].reason;
+  ASSERT_EQ(r.operation_rows.size(), 2u);  // 2 sites x 1 vessel x 1 run
+  for (const auto& [site, climate] : {std::pair<std::size_t, std::string>{0, marin}, {1, nora3}}) {
+    wk::test::write_file(dir / "one.toml", study_with(climate));
+    const st::StudyResult study = st::run_study(st::read_study((dir / "one.toml").string()), wk::Progress{true});
+    const auto& op = *study.vessels.at(0).operation;
+    const auto& run = op.runs.at(0);
+    const auto& row = r.operation_rows.at(site);
+    EXPECT_EQ(row.site, site);
+    EXPECT_DOUBLE_EQ(row.mean_h, run.mean_h);
+    EXPECT_DOUBLE_EQ(row.p90_h, wk::jobs::quantile_h(wk::operations::conditional(run.distribution), 0.9));
+    EXPECT_DOUBLE_EQ(row.failed, run.distribution.failed);
+    std::vector<double> limits;
+    for (const auto& step : op.operation.steps)
+      if (step.kind != wk::operations::StepKind::wait) limits.push_back(step.limit_hs_m);
+    ASSERT_EQ(row.step_limit_hs_m.size(), limits.size());
+    for (std::size_t k = 0; k < limits.size(); ++k) EXPECT_DOUBLE_EQ(row.step_limit_hs_m[k], limits[k]) << k;
+  }
+  // Shortest possible: transit, set-up, lift and diving back to back (6 + 12 + 24 + 96 h).
+  EXPECT_GE(r.operation_rows[0].p10_h, 138.0);
+  // MARIN's 1986 North Sea is rougher than NORA3's 2000: the operation takes longer there.
+  EXPECT_GT(r.operation_rows[0].mean_h, r.operation_rows[1].mean_h);
+}
+
 TEST(Sweep, TheRollCacheIsBoundedAndGivesTheSameRaosAfterItIsEmptied) {
   // A sweep brings new sea states at every site; the vessel's cache of roll-linearised RAOs is
   // emptied when full (study/vessel_responses.cpp). A sea state asked for again after that is
