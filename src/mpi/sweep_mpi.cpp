@@ -68,6 +68,7 @@ std::string encode(const std::vector<std::size_t>& sites, const std::vector<stud
     for (const auto& r : outcomes[k].rows) {
       put(b, static_cast<std::uint64_t>(r.site));
       put(b, static_cast<std::uint64_t>(r.vessel));
+      put(b, static_cast<std::int32_t>(r.policy));
       put(b, r.heading_deg);
       put(b, r.start_month);
       put(b, static_cast<std::int32_t>(r.method));
@@ -102,6 +103,7 @@ void decode(const std::string& b, std::vector<study::SiteOutcome>& all) {
       study::SweepRow r;
       r.site = in.get<std::uint64_t>();
       r.vessel = in.get<std::uint64_t>();
+      r.policy = static_cast<operability::HeadingPolicy>(in.get<std::int32_t>());
       r.heading_deg = in.get<double>();
       r.start_month = in.get<unsigned>();
       r.method = static_cast<jobs::JobMethod>(in.get<std::int32_t>());

@@ -25,11 +25,12 @@ std::string cell_text(std::string s) {
 }  // namespace
 
 std::string format_sweep_results(const study::SweepResult& r, csv::Precision precision) {
-  csv::Writer w({"site", "vessel", "heading_deg", "start_month", "method", "mean_h", "p10_h", "p50_h", "p90_h", "unresolved_tail",
-                 "job_limit_hs_m", "limit_criterion"},
+  csv::Writer w({"site", "vessel", "heading_policy", "heading_deg", "start_month", "method", "mean_h", "p10_h", "p50_h", "p90_h",
+                 "unresolved_tail", "job_limit_hs_m", "limit_criterion"},
                 precision);
   for (const auto& row : r.rows) {
-    w.cell(r.site_names[row.site]).cell(cell_text(r.vessel_names[row.vessel])).cell(row.heading_deg).cell(month_text(row.start_month));
+    w.cell(r.site_names[row.site]).cell(cell_text(r.vessel_names[row.vessel])).cell(operability::to_string(row.policy));
+    w.cell(finite(row.heading_deg)).cell(month_text(row.start_month));
     w.cell(jobs::to_string(row.method)).cell(row.mean_h).cell(finite(row.p10_h)).cell(finite(row.p50_h)).cell(finite(row.p90_h));
     w.cell(row.unresolved_tail).cell(finite(row.job_limit_hs_m)).cell(cell_text(row.limit_criterion));
     w.end_row();
@@ -38,8 +39,12 @@ std::string format_sweep_results(const study::SweepResult& r, csv::Precision pre
 }
 
 std::string format_sweep_sites(const study::SweepResult& r, csv::Precision precision) {
-  csv::Writer w({"site", "vessel", "method", "best_heading_deg", "mean_h", "p50_h", "p90_h", "worst_month", "worst_month_p90_h"},
+  csv::Writer w({"site", "vessel", "method", "heading_policy", "best_heading_deg", "mean_h", "p50_h", "p90_h", "worst_month",
+                 "worst_month_p90_h"},
                 precision);
+  // A vessel with the best-heading policy is summed up by its policy rows (what it does); any
+  // other by its fixed heading with the shortest mean.
+  constexpr double policy_key = std::numeric_limits<double>::infinity();
   // Rows come grouped by site and vessel; within them by heading, month, method.
   struct Sum {
     double mean = 0, p50 = 0, p90 = 0, worst_p90 = -1;
@@ -52,7 +57,7 @@ std::string format_sweep_sites(const study::SweepResult& r, csv::Precision preci
     std::map<std::pair<jobs::JobMethod, double>, Sum> by;  // (method, heading)
     for (; i < r.rows.size() && r.rows[i].site == site && r.rows[i].vessel == vessel; ++i) {
       const auto& row = r.rows[i];
-      Sum& s = by[{row.method, row.heading_deg}];
+      Sum& s = by[{row.method, row.policy == operability::HeadingPolicy::best ? policy_key : row.heading_deg}];
       s.mean += row.mean_h;
       s.p50 += row.p50_h;
       s.p90 += row.p90_h;
@@ -65,14 +70,22 @@ std::string format_sweep_sites(const study::SweepResult& r, csv::Precision preci
     for (jobs::JobMethod m : {jobs::JobMethod::exact, jobs::JobMethod::monte_carlo, jobs::JobMethod::replay}) {
       const Sum* best = nullptr;
       double best_heading = 0.0;
-      for (const auto& [key, s] : by)
-        if (key.first == m && (!best || s.mean < best->mean)) {
-          best = &s;
-          best_heading = key.second;
-        }
+      const auto policy = by.find({m, policy_key});
+      if (policy != by.end()) {
+        best = &policy->second;
+        best_heading = policy_key;
+      } else {
+        for (const auto& [key, s] : by)
+          if (key.first == m && (!best || s.mean < best->mean)) {
+            best = &s;
+            best_heading = key.second;
+          }
+      }
       if (!best) continue;
       const double n = static_cast<double>(best->months);
-      w.cell(r.site_names[site]).cell(cell_text(r.vessel_names[vessel])).cell(jobs::to_string(m)).cell(best_heading);
+      const bool by_policy = best_heading == policy_key;
+      w.cell(r.site_names[site]).cell(cell_text(r.vessel_names[vessel])).cell(jobs::to_string(m));
+      w.cell(by_policy ? "best" : "fixed").cell(by_policy ? std::nullopt : std::optional<double>(best_heading));
       w.cell(best->mean / n).cell(finite(best->p50 / n)).cell(finite(best->p90 / n)).cell(month_text(best->worst_month));
       w.cell(finite(best->worst_p90));
       w.end_row();

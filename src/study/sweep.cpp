@@ -204,9 +204,13 @@ SweepVessels sweep_vessels(const SweepSpec& spec, const Progress& progress) {
     v.responses.push_back(vessel_responses(vs, study.heading_rad, spread));
     v.sets.push_back(base);
     operability::resolve_points(v.sets.back(), v.responses.back().points);
-    if (vs.heading_policy != operability::HeadingPolicy::fixed)
-      v.notes.push_back(fmt::format("{}: its heading policy ({}) is not applied: a sweep reports every heading", vs.name,
-                                    operability::to_string(vs.heading_policy)));
+    if (vs.heading_policy == operability::HeadingPolicy::best && !study.job_climate.empty())
+      v.notes.push_back(fmt::format("{}: heading policy best: its rows with heading_policy best work each sea state at whichever "
+                                    "of the study's headings meets the criteria (docs/method.md section 9); its fixed-heading rows "
+                                    "are given too", vs.name));
+    else if (vs.heading_policy == operability::HeadingPolicy::geographic)
+      v.notes.push_back(fmt::format("{}: its heading policy (geographic) is not applied: a sweep has no vessel heading per site; "
+                                    "every relative heading is reported", vs.name));
   }
   if (!study.job_climate.empty())
     v.notes.push_back(fmt::format("the study's own job climate ({}) is replaced by each site's", study.job_climate));
@@ -253,14 +257,22 @@ std::vector<SiteOutcome> sweep_sites(const SweepSpec& spec, const SweepVessels& 
         if (!study.job_climate.empty() || (operation && operations::needs_vessel_limits(*operation)))
           table = operability::limiting_hs(r.raos, vessels.sets[v], study.heading_rad, periods, study.limits, r.models, r.sea_state_raos);
         if (!study.job_climate.empty()) {
-          const std::vector<HeadingJob> jobs = job_durations(study.job, climate, *table, spec.file, std::nullopt, 1);
-          for (const HeadingJob& h : jobs)
-            for (const jobs::JobRun& run : h.runs)
-              o.rows.push_back({i, v, h.heading_rad * 180.0 / std::numbers::pi, run.start_month, run.method, run.mean_h,
-                                quantile_or_nan(run.distribution, 0.1), quantile_or_nan(run.distribution, 0.5),
-                                quantile_or_nan(run.distribution, 0.9), run.unresolved_tail,
-                                h.unlimited ? std::numeric_limits<double>::quiet_NaN() : h.limit.stop_hs_m,
-                                h.unlimited ? std::string() : h.limit_criterion});
+          const auto add_rows = [&](const std::vector<HeadingJob>& jobs, operability::HeadingPolicy policy) {
+            for (const HeadingJob& h : jobs)
+              for (const jobs::JobRun& run : h.runs)
+                o.rows.push_back({i, v, policy,
+                                  policy == operability::HeadingPolicy::best ? std::numeric_limits<double>::quiet_NaN()
+                                                                             : h.heading_rad * 180.0 / std::numbers::pi,
+                                  run.start_month, run.method, run.mean_h, quantile_or_nan(run.distribution, 0.1),
+                                  quantile_or_nan(run.distribution, 0.5), quantile_or_nan(run.distribution, 0.9),
+                                  run.unresolved_tail, h.unlimited ? std::numeric_limits<double>::quiet_NaN() : h.limit.stop_hs_m,
+                                  h.unlimited ? std::string() : h.limit_criterion});
+          };
+          add_rows(job_durations(study.job, climate, *table, spec.file, std::nullopt, 1), operability::HeadingPolicy::fixed);
+          // As the study runs its job for this policy (run_study.cpp): the upper envelope of the headings' limits.
+          if (study.vessels[v].heading_policy == operability::HeadingPolicy::best)
+            add_rows(job_durations(study.job, climate, operability::best_heading_limits(*table).table, spec.file, std::nullopt, 1),
+                     operability::HeadingPolicy::best);
         }
         if (operation) {
           const OperationResult op =
@@ -312,13 +324,15 @@ SweepResult assemble_sweep(const SweepSpec& spec, const SweepVessels& vessels, s
       bool same = true, any = false;
       std::set<std::string> governing;
       for (std::size_t i = 0; i < n && same; ++i) {
-        const auto& rows = outcomes[i].rows;
-        if (rows.empty()) continue;
-        const std::size_t k = rows.size() / nv;
-        for (std::size_t j = 0; j < k; ++j) {
-          const SweepRow &ra = rows[a * k + j], &rb = rows[b * k + j];
-          same = same && ra.mean_h == rb.mean_h && ra.p90_h == rb.p90_h && ra.limit_criterion == rb.limit_criterion;
-          governing.insert(ra.limit_criterion);
+        // Each vessel's fixed-heading rows, in the same order of heading, month and method.
+        std::vector<const SweepRow*> ra, rb;
+        for (const SweepRow& row : outcomes[i].rows)
+          if (row.policy == operability::HeadingPolicy::fixed && (row.vessel == a || row.vessel == b))
+            (row.vessel == a ? ra : rb).push_back(&row);
+        same = ra.size() == rb.size();
+        for (std::size_t j = 0; same && j < ra.size(); ++j) {
+          same = ra[j]->mean_h == rb[j]->mean_h && ra[j]->p90_h == rb[j]->p90_h && ra[j]->limit_criterion == rb[j]->limit_criterion;
+          governing.insert(ra[j]->limit_criterion);
           any = true;
         }
       }

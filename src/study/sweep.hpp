@@ -20,6 +20,7 @@
 #include "study/study_spec.hpp"
 #include "study/vessel_responses.hpp"
 #include "workability/criteria.hpp"
+#include "workability/heading_policy.hpp"
 
 namespace workability::study {
 
@@ -76,6 +77,9 @@ class ScratchFolder {
 /// One job run of one vessel at one heading and site.
 struct SweepRow {
   std::size_t site = 0, vessel = 0;
+  /// fixed: the job at heading_deg throughout; best: the vessel's heading policy `best`, each
+  /// sea state worked at whichever of the study's headings meets the criteria (heading_deg NaN).
+  operability::HeadingPolicy policy = operability::HeadingPolicy::fixed;
   double heading_deg = 0.0;
   unsigned start_month = 0;  ///< 0: the chain of all months
   jobs::JobMethod method = jobs::JobMethod::exact;
@@ -107,7 +111,7 @@ struct SiteFailure {
 
 struct SweepResult {
   std::vector<std::string> site_names, vessel_names;
-  std::vector<SweepRow> rows;            ///< by site, then vessel, heading, start month, method
+  std::vector<SweepRow> rows;            ///< by site, then vessel, heading (best-policy rows last), start month, method
   std::vector<SweepOperationRow> operation_rows;  ///< with [operation]: by site, then vessel, start month, method
   std::vector<SiteFailure> failures;     ///< by site
   std::vector<std::string> notes;

@@ -222,6 +222,6 @@ set_tests_properties(cli.response_table_berthed PROPERTIES PASS_REGULAR_EXPRESSI
 # A sweep with a failed site (docs/sweep.md): it completes, writes every table, lists the failed
 # site with its reason, and exits with status 4.
 add_test(NAME cli.sweep_with_a_bad_site
-         COMMAND sh -c "${WK} -q sweep ${PROJECT_SOURCE_DIR}/tests/study/data/sweep_with_a_bad_site.toml --out ${CLI_OUT}/sweep; echo status $?; cut -d, -f1-5 ${CLI_OUT}/sweep/sweep_results.csv | head -2; grep -c '^marin,' ${CLI_OUT}/sweep/sweep_results.csv; cut -c1-40 ${CLI_OUT}/sweep/sweep_errors.csv")
+         COMMAND sh -c "${WK} -q sweep ${PROJECT_SOURCE_DIR}/tests/study/data/sweep_with_a_bad_site.toml --out ${CLI_OUT}/sweep; echo status $?; cut -d, -f1-6 ${CLI_OUT}/sweep/sweep_results.csv | head -2; grep -c '^marin,' ${CLI_OUT}/sweep/sweep_results.csv; cut -c1-40 ${CLI_OUT}/sweep/sweep_errors.csv")
 set_tests_properties(cli.sweep_with_a_bad_site PROPERTIES PASS_REGULAR_EXPRESSION
-                     "status 4\nsite,vessel,heading_deg,start_month,method\nmarin,dsv-80,180.0,all,exact\n9\nsite,reason\nscatter-only,")
+                     "status 4\nsite,vessel,heading_policy,heading_deg,start_month,method\nmarin,dsv-80,fixed,180.0,all,exact\n9\nsite,reason\nscatter-only,")

@@ -169,6 +169,30 @@ TEST(Sweep, SeriesSitesAndTheirOptionsAreRefusedWhenIncomplete) {
   EXPECT_NE(refuse("chain", "[series_climate]\nclasses = [0, 1]\nchain = \"bayes\"\n" + series_site).find("bayes"), std::string::npos);
 }
 
+TEST(Sweep, TheBestHeadingPolicyGivesTheStudysPolicyRows) {
+  const auto dir = wk::test::temporary_folder("sweep_best");
+  const std::string root = wk::test::source_dir().string();
+  const std::string nora3 = root + "/climates/northsea-nora3-2000";
+  std::string study = study_text(nora3);
+  study.replace(study.find("headings_deg"), 0, "heading_policy = \"best\"\n");
+  wk::test::write_file(dir / "study.toml", study);
+  wk::test::write_file(dir / "sweep.toml", "study = \"study.toml\"\n[[site]]\nname = \"nora3\"\nclimate = \"" + nora3 + "\"\n");
+  const st::SweepSpec spec = st::read_sweep((dir / "sweep.toml").string());
+  const st::SweepResult r = st::run_sweep(spec, 2, wk::Progress{true});
+  ASSERT_EQ(r.rows.size(), 3u);  // headings 180 and 90, then the policy
+  const auto& policy = r.rows[2];
+  EXPECT_EQ(policy.policy, wk::operability::HeadingPolicy::best);
+  EXPECT_TRUE(std::isnan(policy.heading_deg));
+  const st::StudyResult own = st::run_study(st::read_study((dir / "study.toml").string()), wk::Progress{true});
+  const auto& job = *own.vessels.at(0).policy.job;
+  EXPECT_DOUBLE_EQ(policy.mean_h, job.runs.at(0).mean_h);
+  EXPECT_DOUBLE_EQ(policy.p90_h, wk::jobs::quantile_h(job.runs.at(0).distribution, 0.9));
+  EXPECT_DOUBLE_EQ(policy.job_limit_hs_m, job.limit.stop_hs_m);
+  // The envelope of the headings' limits is at least each heading's: never a longer job.
+  EXPECT_LE(policy.mean_h, std::min(r.rows[0].mean_h, r.rows[1].mean_h) + 1e-9);
+  EXPECT_GE(policy.job_limit_hs_m, std::max(r.rows[0].job_limit_hs_m, r.rows[1].job_limit_hs_m) - 1e-9);
+}
+
 TEST(Sweep, AnOperationRunsAtEverySiteAsTheStudyRunsItThere) {
   // A study with [operation] and no [job]: at each site, each vessel's operation rows are the
   // study's own with that site as its operation climate, step limits included.

@@ -5,6 +5,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -15,10 +19,25 @@ std::filesystem::path shared_data() { return std::filesystem::path(WORKABILITY_S
 
 std::filesystem::path source_dir() { return std::filesystem::path(WORKABILITY_SOURCE_DIR); }
 
+namespace {
+// The folders this process made, removed when it exits (each test is a process of its own).
+std::vector<std::filesystem::path>& made_folders() {
+  static std::vector<std::filesystem::path> folders;
+  return folders;
+}
+void remove_made_folders() {
+  std::error_code ec;
+  for (const auto& dir : made_folders()) std::filesystem::remove_all(dir, ec);
+}
+}  // namespace
+
 std::filesystem::path temporary_folder(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("workability_test_" + name);
+  // The process id keeps tests that share a name apart when CTest runs them side by side.
+  const auto dir = std::filesystem::temp_directory_path() / ("workability_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  if (made_folders().empty()) std::atexit(remove_made_folders);
+  made_folders().push_back(dir);
   return dir;
 }
 

@@ -13,7 +13,8 @@ namespace workability::test {
 [[nodiscard]] std::filesystem::path shared_data();
 /// The repository root (climates/, vessels/, criteria/ ...).
 [[nodiscard]] std::filesystem::path source_dir();
-/// A fresh empty temporary folder for one test.
+/// A fresh empty temporary folder for one test, of this process alone (its id is in the name),
+/// removed when the process exits.
 [[nodiscard]] std::filesystem::path temporary_folder(const std::string& name);
 /// Writes text to a file (creating folders) and returns its path.
 std::filesystem::path write_file(const std::filesystem::path& path, const std::string& text);
