@@ -12,6 +12,7 @@
 #include "forecast/forecast.hpp"
 #include "forecast/forecast_check.hpp"
 #include "forecast/forecast_files.hpp"
+#include "dsv80_table_request.hpp"
 #include "study/response_table_run.hpp"
 
 namespace {
@@ -20,14 +21,7 @@ using namespace workability;
 
 const operability::ResponseTable& dsv80_table() {
   static const operability::ResponseTable table = [] {
-    study::ResponseTableRequest r;
-    r.vessel.path = std::string(WORKABILITY_SOURCE_DIR) + "/vessels/dsv-80";
-    r.vessel.name = "dsv-80";
-    r.criteria_file = std::string(WORKABILITY_SOURCE_DIR) + "/criteria/marin-dsv.toml";
-    for (int k = 0; k < 8; ++k) r.heading_rad.push_back(k * 3.141592653589793 / 7.0);
-    for (int k = 0; k < 15; ++k) r.period_s.push_back(4.0 + 0.5 * k);
-    for (int k = 1; k <= 20; ++k) r.hs_m.push_back(0.5 * k);
-    r.options.period_kind = waves::PeriodKind::tp;
+    study::ResponseTableRequest r = bench::dsv80_table_request();
     r.check_points = 0;
     return study::build_response_table(r, Progress{true}).table;
   }();

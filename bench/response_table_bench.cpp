@@ -6,6 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "dsv80_table_request.hpp"
 #include "study/response_table_run.hpp"
 
 namespace {
@@ -13,14 +14,7 @@ namespace {
 using namespace workability;
 
 void BM_ResponseTableDsv80(benchmark::State& state) {
-  study::ResponseTableRequest r;
-  r.vessel.path = std::string(WORKABILITY_SOURCE_DIR) + "/vessels/dsv-80";
-  r.vessel.name = "dsv-80";
-  r.criteria_file = std::string(WORKABILITY_SOURCE_DIR) + "/criteria/marin-dsv.toml";
-  for (int k = 0; k < 8; ++k) r.heading_rad.push_back(k * 3.141592653589793 / 7.0);
-  for (int k = 0; k < 15; ++k) r.period_s.push_back(4.0 + 0.5 * k);
-  for (int k = 1; k <= 20; ++k) r.hs_m.push_back(0.5 * k);
-  r.options.period_kind = waves::PeriodKind::tp;
+  const study::ResponseTableRequest r = bench::dsv80_table_request();
   std::size_t values = 0;
   for (auto _ : state) {
     const study::ResponseTableRun run = study::build_response_table(r, Progress{true});

@@ -24,7 +24,8 @@ struct ForecastOptions {
   std::optional<double> hours;
   std::string table;
   workability::cli::TableInputOptions inputs;
-  std::optional<double> vessel_heading_deg, relative_heading_deg, alpha;
+  workability::cli::ForecastHeadingOptions heading;
+  std::optional<double> alpha;
   std::string alpha_table, operation, out;
   std::string precision = "engineering";
   std::optional<double> site_depth, offshore_depth, shoreward_deg;
@@ -50,8 +51,8 @@ void run_forecast_command(const ForecastOptions& o, const workability::Progress&
   r.hours = o.hours;
   r.vessel = cli::table_vessel(o.inputs);
   if (!o.inputs.criteria.empty()) r.criteria_file = o.inputs.criteria;
-  r.settings.heading.heading_deg_true = o.vessel_heading_deg;
-  r.settings.heading.relative_deg = o.relative_heading_deg;
+  r.settings.heading.heading_deg_true = o.heading.vessel_heading_deg;
+  r.settings.heading.relative_deg = o.heading.relative_heading_deg;
   r.settings.alpha = !o.alpha_table.empty() ? forecast::read_alpha_table(o.alpha_table) : forecast::constant_alpha(o.alpha.value_or(1.0));
   r.operation_file = o.operation;
   if (o.site_depth || o.offshore_depth || o.shoreward_deg) {
@@ -89,10 +90,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--issue-time", o->issue_time, "The forecast's issue time, the origin of lead times (default: the first step)");
       sub.add_option("--table", o->table, "Response-table folder (from workability response-table)")->required();
       workability::cli::add_table_input_options(sub, o->inputs);
-      auto* heading = sub.add_option("--vessel-heading-deg", o->vessel_heading_deg, "The vessel's heading, deg true (compass)");
-      auto* relative = sub.add_option("--relative-heading-deg", o->relative_heading_deg,
-                                      "... or a fixed wave heading relative to the vessel (180 head seas)");
-      heading->excludes(relative);
+      workability::cli::add_forecast_heading_options(sub, o->heading);
       auto* alpha = sub.add_option("--alpha", o->alpha, "Alpha factor on every stop limit, 0 < alpha <= 1 (default 1)");
       auto* alpha_table = sub.add_option("--alpha-table", o->alpha_table, "CSV lead_time_h,alpha: alpha by lead time");
       alpha->excludes(alpha_table);
@@ -107,8 +105,7 @@ const bool registered = workability::cli::register_command(
       sub.add_option("--precision", o->precision, "engineering (default: rounded for reading) or full");
       sub.add_option("--out", o->out, "Output folder")->required();
       return [o, &globals] {
-        if (!o->vessel_heading_deg && !o->relative_heading_deg)
-          throw workability::InputError("--vessel-heading-deg", "", "give the vessel's heading (deg true) or --relative-heading-deg");
+        workability::cli::require_forecast_heading(o->heading);
         run_forecast_command(*o, globals.progress());
       };
     });

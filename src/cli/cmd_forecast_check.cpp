@@ -20,7 +20,7 @@ struct CheckOptions {
   workability::cli::ForecastSeriesOptions series;
   std::string table;
   workability::cli::TableInputOptions inputs;
-  std::optional<double> vessel_heading_deg, relative_heading_deg;
+  workability::cli::ForecastHeadingOptions heading;
   double t_pop_h = 0.0;
   std::string alphas = "0.6,0.7,0.8,0.9,1";
   double sigma_0 = 0.0, sigma_per_day = 0.0;
@@ -38,7 +38,7 @@ void run_check(const CheckOptions& o, const workability::Progress& progress) {
   if (!o.inputs.criteria.empty()) r.criteria_file = o.inputs.criteria;
   r.series_file = o.series.file;
   cli::resolve_forecast_series(o.series, r.format, r.read);
-  r.heading = {o.vessel_heading_deg, o.relative_heading_deg};
+  r.heading = {o.heading.vessel_heading_deg, o.heading.relative_heading_deg};
   r.t_pop_h = o.t_pop_h;
   r.alphas = csv::parse_number_list(o.alphas, "--alphas");
   r.error = {o.sigma_0, o.sigma_per_day, o.realisations, o.seed};
@@ -58,9 +58,7 @@ const bool registered = workability::cli::register_command(
       workability::cli::add_forecast_series_options(sub, o->series, "--series", "Hindcast time series");
       sub.add_option("--table", o->table, "Response-table folder (from workability response-table)")->required();
       workability::cli::add_table_input_options(sub, o->inputs);
-      auto* heading = sub.add_option("--vessel-heading-deg", o->vessel_heading_deg, "The vessel's heading, deg true (compass)");
-      auto* relative = sub.add_option("--relative-heading-deg", o->relative_heading_deg, "... or a fixed relative wave heading");
-      heading->excludes(relative);
+      workability::cli::add_forecast_heading_options(sub, o->heading);
       sub.add_option("--t-pop-h", o->t_pop_h, "The planned operation period T_POP [h]")->required()->check(workability::cli::number_at_least(0.0));
       sub.add_option("--alphas", o->alphas, "Alpha factors to compare (default 0.6,0.7,0.8,0.9,1)");
       sub.add_option("--error-sigma-0", o->sigma_0, "Forecast error: sd of ln(Hs_forecast/Hs) at lead time 0 (default 0: perfect)")
@@ -72,8 +70,7 @@ const bool registered = workability::cli::register_command(
       workability::cli::add_threads_option(sub, o->threads, "Threads");
       sub.add_option("--out", o->out, "Output folder")->required();
       return [o, &globals] {
-        if (!o->vessel_heading_deg && !o->relative_heading_deg)
-          throw workability::InputError("--vessel-heading-deg", "", "give the vessel's heading (deg true) or --relative-heading-deg");
+        workability::cli::require_forecast_heading(o->heading);
         run_check(*o, globals.progress());
       };
     });

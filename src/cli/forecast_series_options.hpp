@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -90,6 +91,24 @@ inline std::optional<study::VesselSpec> table_vessel(const TableInputOptions& o)
   v.name = v.path;
   v.berth = o.berth;
   return v;
+}
+
+/// The heading a forecast is judged at: the vessel's (compass) or a fixed relative one.
+struct ForecastHeadingOptions {
+  std::optional<double> vessel_heading_deg, relative_heading_deg;
+};
+
+inline void add_forecast_heading_options(CLI::App& sub, ForecastHeadingOptions& o) {
+  auto* heading = sub.add_option("--vessel-heading-deg", o.vessel_heading_deg, "The vessel's heading, deg true (compass)");
+  auto* relative = sub.add_option("--relative-heading-deg", o.relative_heading_deg,
+                                  "... or a fixed wave heading relative to the vessel (180 head seas)");
+  heading->excludes(relative);
+}
+
+/// InputError unless one of the two was given.
+inline void require_forecast_heading(const ForecastHeadingOptions& o) {
+  if (!o.vessel_heading_deg && !o.relative_heading_deg)
+    throw InputError("--vessel-heading-deg", "", "give the vessel's heading (deg true) or --relative-heading-deg");
 }
 
 }  // namespace workability::cli

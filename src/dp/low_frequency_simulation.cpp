@@ -6,12 +6,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <arkode/arkode_erkstep.h>
 #include <boost/random/uniform_real_distribution.hpp>
 #include <fmt/format.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
 
+#include "core/erk_integration.hpp"
 #include "core/random_streams.hpp"
 
 namespace workability::dp {
@@ -63,26 +61,6 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   d[1] = (force_at(a, t) + thrust - a.axis.damping * v) / a.axis.inertia;
   d[2] = xf;
   return 0;
-}
-
-struct Sundials {
-  SUNContext ctx = nullptr;
-  N_Vector y = nullptr;
-  void* mem = nullptr;
-  Sundials() {
-    if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("low-frequency simulation: SUNContext_Create failed");
-  }
-  ~Sundials() {
-    if (mem) ERKStepFree(&mem);
-    if (y) N_VDestroy(y);
-    if (ctx) SUNContext_Free(&ctx);
-  }
-  Sundials(const Sundials&) = delete;
-  Sundials& operator=(const Sundials&) = delete;
-};
-
-void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(fmt::format("low-frequency simulation: {} failed with ARKODE flag {}", what, flag));
 }
 
 }  // namespace
@@ -208,31 +186,22 @@ LfTimeSeries simulate_low_frequency(const std::array<LfAxis, 3>& axes, const LfS
     if (ax.lagged) ax.i_thrust = ax.size++;
     ax.force = std::move(force[k]);
 
-    Sundials s;
-    s.y = N_VNew_Serial(ax.size, s.ctx);
-    if (!s.y) throw std::runtime_error("low-frequency simulation: N_VNew_Serial failed");
-    N_VConst(0.0, s.y);
+    ErkIntegration s("low-frequency simulation", ax.size);
+    std::fill(s.state(), s.state() + ax.size, 0.0);
     // Explicit Runge-Kutta of order 4 with a fixed step of two forcing intervals, so that every
     // stage falls on the forcing grid: the system is not stiff (time scales from the thruster
     // lag, seconds, to the controller, minutes), and an adaptive step would only chase the
     // kinks of a tabulated force.
-    s.mem = ERKStepCreate(rhs, 0.0, s.y, s.ctx);
-    if (!s.mem) throw std::runtime_error("low-frequency simulation: ERKStepCreate failed");
-    check(ERKStepSetUserData(s.mem, &ax), "ERKStepSetUserData");
-    check(ERKStepSetOrder(s.mem, 4), "ERKStepSetOrder");
-    check(ERKStepSetFixedStep(s.mem, 2.0 * o.forcing_step_s), "ERKStepSetFixedStep");
-    check(ERKStepSetMaxNumSteps(s.mem, 100000000), "ERKStepSetMaxNumSteps");
+    s.start(rhs, &ax, 4, 2.0 * o.forcing_step_s, 100000000);
     const auto n_startup = static_cast<long>(std::llround(o.startup_s / o.output_step_s));
     const auto n_total = n_startup + static_cast<long>(std::llround(o.duration_s / o.output_step_s));
     auto& series = out.excursion[k];
     series.reserve(static_cast<std::size_t>(n_total - n_startup));
-    sunrealtype t = 0.0;
     for (long step = 1; step <= n_total; ++step) {
-      check(ERKStepEvolve(s.mem, static_cast<double>(step) * o.output_step_s, s.y, &t, ARK_NORMAL), "ERKStepEvolve");
-      if (step > n_startup) series.push_back(N_VGetArrayPointer(s.y)[0]);
+      (void)s.evolve(static_cast<double>(step) * o.output_step_s);
+      if (step > n_startup) series.push_back(s.state()[0]);
     }
-    long steps = 0;
-    ERKStepGetNumSteps(s.mem, &steps);
+    const long steps = s.steps();
     out.steps += steps;
   }
   return out;

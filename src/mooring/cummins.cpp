@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "core/erk_integration.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 
@@ -124,26 +125,6 @@ int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   return 0;
 }
 
-void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("Cummins simulation: ") + what + " failed with ARKODE flag " +
-                                         std::to_string(flag));
-}
-
-struct Sundials {
-  SUNContext ctx = nullptr;
-  N_Vector y = nullptr;
-  void* mem = nullptr;
-  Sundials() {
-    if (SUNContext_Create(nullptr, &ctx) != 0) throw std::runtime_error("Cummins simulation: SUNContext_Create failed");
-  }
-  ~Sundials() {
-    if (mem) ERKStepFree(&mem);
-    if (y) N_VDestroy(y);
-    if (ctx) SUNContext_Free(&ctx);
-  }
-  Sundials(const Sundials&) = delete;
-  Sundials& operator=(const Sundials&) = delete;
-};
 }  // namespace
 
 CumminsModel cummins_model(const hydro::HydroDB& db, const RetardationOptions& options) {
@@ -449,20 +430,13 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
   s.history.push_back(Vector6::Zero());
   update_memory_sums(s);
 
-  Sundials su;
-  su.y = N_VNew_Serial(12, su.ctx);
-  if (!su.y) throw std::runtime_error("Cummins simulation: N_VNew_Serial failed");
-  double* y0 = N_VGetArrayPointer(su.y);
+  ErkIntegration su("Cummins simulation", 12);
+  double* y0 = su.state();
   for (int i = 0; i < 6; ++i) {
     y0[i] = o.initial_displacement(i);
     y0[6 + i] = 0.0;
   }
-  su.mem = ERKStepCreate(rhs, 0.0, su.y, su.ctx);
-  if (!su.mem) throw std::runtime_error("Cummins simulation: ERKStepCreate failed");
-  check(ERKStepSetUserData(su.mem, &s), "ERKStepSetUserData");
-  check(ERKStepSetOrder(su.mem, 4), "ERKStepSetOrder");
-  check(ERKStepSetFixedStep(su.mem, h), "ERKStepSetFixedStep");
-  check(ERKStepSetMaxNumSteps(su.mem, static_cast<long>(max_cummins_steps) + 10), "ERKStepSetMaxNumSteps");
+  su.start(rhs, &s, 4, h, static_cast<long>(max_cummins_steps) + 10);
 
   CumminsResult out;
   out.time_s.push_back(0.0);
@@ -475,12 +449,11 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
     out.fender_force_n.push_back(pf.fender_force_n);
   };
   record_mooring();
-  sunrealtype t = 0.0;
   for (long n = 1; n <= n_steps; ++n) {
     if (n % 1024 == 0) throw_if_interrupted();  // a long run stops on SIGINT (core/interrupt.hpp)
     s.step_start = h * static_cast<double>(n - 1);
-    check(ERKStepEvolve(su.mem, h * static_cast<double>(n), su.y, &t, ARK_NORMAL), "ERKStepEvolve");
-    const double* y = N_VGetArrayPointer(su.y);
+    const double t = su.evolve(h * static_cast<double>(n));
+    const double* y = su.state();
     s.history.emplace_back(Eigen::Map<const Vector6>(y + 6));
     // Only the kernel's length of history is needed.
     if (s.history.size() > 2 * model.retardation.kernel.size() + 2)
@@ -493,7 +466,7 @@ CumminsResult simulate_cummins(const CumminsModel& model, const WaveComponents& 
       record_mooring();
     }
   }
-  ERKStepGetNumSteps(su.mem, &out.steps);
+  out.steps = su.steps();
   return out;
 }
 
