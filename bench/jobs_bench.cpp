@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "climate/io/climate_reader.hpp"
 #include "climate/io/series_reader.hpp"
@@ -52,32 +53,40 @@ BENCHMARK(ExactDistribution_Marin8_24000h_LostWork24)->Unit(benchmark::kMillisec
 
 // The hourly ERA5 South China Sea series in 61 Hs classes 0, 0.1, ..., 6.0 m (a full counted
 // chain, as `climate-from-series --dt 1h --classes 0,0.1,...,6.0` makes it); workable Hs < 1.5 m.
-void ExactDistribution_Era5Hourly61_240h_LostWork24(benchmark::State& state) {
+const Case* era5_case() {
   using namespace workability;
-  const std::string era5 = std::string(WORKABILITY_SHARED_DATA) + "/metocean/ERA5_lon109.94_lat15.51_20000101_20101231.csv";
-  if (!std::filesystem::exists(era5)) {
+  static const std::optional<Case> k = []() -> std::optional<Case> {
+    const std::string era5 = std::string(WORKABILITY_SHARED_DATA) + "/metocean/ERA5_lon109.94_lat15.51_20000101_20101231.csv";
+    if (!std::filesystem::exists(era5)) return std::nullopt;
+    climate::series::SeriesReadOptions o;
+    o.columns.hs = "swh";
+    const auto series = climate::series::read_csv_series(era5, o);
+    std::vector<double> limits;
+    for (int i = 0; i <= 60; ++i) limits.push_back(0.1 * i);
+    const auto states = climate::series::classify(series, limits);
+    const auto chain =
+        climate::series::full_chain(climate::series::total_counts(climate::series::count_transitions_by_month(states)), 1.0, "all months").chain;
+    Case c{climate::stationary_process(chain), climate::stationary_distribution(chain.transition), {}};
+    c.job.work_h = 240.0;
+    c.job.penalty = jobs::Penalty::lost_work;
+    c.job.penalty_h = 24.0;
+    for (std::size_t s = 0; s < c.process.state_count(); ++s) {
+      c.job.stop_workable.push_back(s < 15);
+      c.job.resume_workable.push_back(s < 15);
+    }
+    return c;
+  }();
+  return k ? &*k : nullptr;
+}
+
+void ExactDistribution_Era5Hourly61_240h_LostWork24(benchmark::State& state) {
+  const Case* k = era5_case();
+  if (!k) {
     state.SkipWithError("../shared/data/metocean is absent");
     return;
   }
-  climate::series::SeriesReadOptions o;
-  o.columns.hs = "swh";
-  const auto series = climate::series::read_csv_series(era5, o);
-  std::vector<double> limits;
-  for (int i = 0; i <= 60; ++i) limits.push_back(0.1 * i);
-  const auto states = climate::series::classify(series, limits);
-  const auto chain = climate::series::full_chain(climate::series::total_counts(climate::series::count_transitions_by_month(states)), 1.0, "all months").chain;
-  const auto process = climate::stationary_process(chain);
-  const Eigen::VectorXd start = climate::stationary_distribution(chain.transition);
-  jobs::JobModel job;
-  job.work_h = 240.0;
-  job.penalty = jobs::Penalty::lost_work;
-  job.penalty_h = 24.0;
-  for (std::size_t s = 0; s < process.state_count(); ++s) {
-    job.stop_workable.push_back(s < 15);
-    job.resume_workable.push_back(s < 15);
-  }
-  for (auto _ : state) benchmark::DoNotOptimize(jobs::exact_distribution(job, process, start));
-  state.counters["states"] = static_cast<double>(process.state_count());
+  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k->job, k->process, k->start));
+  state.counters["states"] = static_cast<double>(k->process.state_count());
 }
 BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24)->Unit(benchmark::kMillisecond);
 
@@ -90,5 +99,20 @@ void MonteCarlo_Marin8_240h_LostWork24(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(options.realisations));
 }
 BENCHMARK(MonteCarlo_Marin8_240h_LostWork24)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same on the 61-state ERA5 chain, the stay tables' set-up included (one simulate call).
+void MonteCarlo_Era5Hourly61_240h_LostWork24(benchmark::State& state) {
+  const Case* k = era5_case();
+  if (!k) {
+    state.SkipWithError("../shared/data/metocean is absent");
+    return;
+  }
+  workability::jobs::SimulationOptions options;
+  options.realisations = 1'000'000;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::simulate(k->job, k->process, k->start, options));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(options.realisations));
+}
+BENCHMARK(MonteCarlo_Era5Hourly61_240h_LostWork24)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
