@@ -179,9 +179,9 @@ JobClimate site_job_climate(const SweepSpec& spec, const SweepSite& site, Scratc
   const TimeSeries series = manifest.format == SeriesFormat::ndbc ? read_ndbc(manifest.file, read) : read_csv_series(manifest.file, read);
   SeriesClimateOptions options = *spec.series_climate;
   options.name = site.name;
-  options.scatter_period = read.columns.tz.empty() ? PeriodKind::tp : PeriodKind::tz;
+  options.scatter_period = PeriodKind::tz;  // the Tz column is there (checked above)
   options.provenance = fmt::format("read as {} with Hs '{}', Tz '{}', Tp '{}'", to_string(manifest.format), read.columns.hs,
-                                   read.columns.tz.empty() ? "-" : read.columns.tz, read.columns.tp.empty() ? "-" : read.columns.tp);
+                                   read.columns.tz, read.columns.tp.empty() ? "-" : read.columns.tp);
   options.source_note = fmt::format("site {} of sweep {}, from the series manifest {}", site.name, spec.file, site.series);
   const SeriesClimateEstimate estimate = estimate_series_climate(series, options);
   if (estimate.class_period_s.empty())
