@@ -3,8 +3,10 @@
 // throughput for the same case (target >= 10 million realisations per second on 2 cores;
 // docs/method.md section 7, "Monte Carlo by stays").
 // Workable: states 1..3 (Hs < 3 m). The planning targets at scale: a 24,000 h job on the same
-// chain (target < 100 ms) and a 240 h job on the hourly ERA5 chain with 61 classes of 0.1 m
-// counted from ../shared/data (target < 50 ms; skipped when the data is absent).
+// chain (target < 100 ms; the engine takes level passages, docs/method.md section 7, "Long jobs
+// by level passages"; the time-step reference beside it) and a 240 h job on the hourly ERA5
+// chain with 61 classes of 0.1 m counted from ../shared/data (target < 50 ms; skipped when the
+// data is absent).
 // Run: build/bench/bench_jobs
 #include <benchmark/benchmark.h>
 
@@ -50,6 +52,15 @@ void ExactDistribution_Marin8_24000h_LostWork24(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k.job, k.process, k.start));
 }
 BENCHMARK(ExactDistribution_Marin8_24000h_LostWork24)->Unit(benchmark::kMillisecond);
+
+void ExactDistribution_Marin8_24000h_LostWork24_TimeSteps(benchmark::State& state) {
+  Case k = marin_case();
+  k.job.work_h = 24'000.0;
+  workability::jobs::ExactOptions options;
+  options.algorithm = workability::jobs::ExactAlgorithm::time_steps;
+  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k.job, k.process, k.start, options));
+}
+BENCHMARK(ExactDistribution_Marin8_24000h_LostWork24_TimeSteps)->Unit(benchmark::kMillisecond);
 
 // The hourly ERA5 South China Sea series in 61 Hs classes 0, 0.1, ..., 6.0 m (a full counted
 // chain, as `climate-from-series --dt 1h --classes 0,0.1,...,6.0` makes it); workable Hs < 1.5 m.

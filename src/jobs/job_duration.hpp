@@ -41,12 +41,23 @@ struct DurationDistribution {
 /// heading) is drawn at the start and kept. The expectations mix with the same weights.
 [[nodiscard]] DurationDistribution mixture(const std::vector<DurationDistribution>& parts, const std::vector<double>& weight);
 
+/// How the exact distribution is computed (docs/method.md section 7).
+enum class ExactAlgorithm {
+  automatic,       ///< level passages where they apply and pay, time steps otherwise
+  time_steps,      ///< every phase carried step by step to the horizon (the reference)
+  level_passages,  ///< the first levels by time steps, the rest as powers of one level's passage; throws where it does not apply
+};
+
 struct ExactOptions {
   /// Stops when the probability of an unfinished job falls below this (that mass is reported
   /// as tail_mass).
   double tail_tolerance = 1e-10;
   /// Cap on the horizon [steps]; reaching it is not an error, the remaining mass is the tail.
   std::size_t max_steps = 1'000'000;
+  ExactAlgorithm algorithm = ExactAlgorithm::automatic;
+  /// Threads for the level-passage engine's passages (0: all cores); 1 where the caller already
+  /// runs distributions in parallel. Results do not depend on it.
+  int threads = 1;
 };
 
 /// Exact distribution for a job started with the sea state drawn from `start_probability`.

@@ -95,7 +95,10 @@ TEST(Operation, OneInterruptibleStepIsTheJobExactly) {
     const OperationOnStates on = on_states(op, w, "test");
     const auto [process, start] = stationary(w);
     const OperationDistribution d = exact_distribution(on, process, start, WindowRule::current_state, current_state_starts(on, process, "test"));
-    const jobs::DurationDistribution job = jobs::exact_distribution(on.steps[0].job, process, start);
+    // The job engine step by step, as the operation engine goes (level passages agree to 1e-14).
+    jobs::ExactOptions by_steps;
+    by_steps.algorithm = jobs::ExactAlgorithm::time_steps;
+    const jobs::DurationDistribution job = jobs::exact_distribution(on.steps[0].job, process, start, by_steps);
     ASSERT_EQ(d.completed.pmf.size(), job.pmf.size());
     double worst = 0.0;
     for (std::size_t k = 0; k < job.pmf.size(); ++k) worst = std::max(worst, std::abs(d.completed.pmf[k] - job.pmf[k]));

@@ -1,0 +1,44 @@
+// The exact engine's step-by-step propagation (docs/method.md section 7, "How the exact engine
+// spends its time"), internal to the jobs stage: the probability of every unfinished phase of
+// job_rules.hpp in every sea state, carried from step to step. exact_distribution() runs it from
+// the job's start; the level-passage engine (level_passages.hpp) runs it for the first levels
+// of progress and for one passage from a level to the next.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "climate/markov_chain.hpp"
+#include "jobs/job_rules.hpp"
+
+namespace workability::jobs::detail {
+
+struct TimeStepsRequest {
+  double tail_tolerance = 1e-10;   ///< stop when the unfinished mass falls below this
+  std::size_t max_steps = 1'000'000;
+  /// Highest progress [steps] that holds mass at the start: rows above (first_progress + t + 1)
+  /// delay levels are exact zeros at step t and are skipped.
+  long first_progress = 0;
+  bool finished_by_state = false;   ///< also split each step's completed mass by sea state
+  bool interrupted_by_row = false;  ///< also sum the interrupted mass per phase row over all steps
+};
+
+struct TimeStepsRun {
+  std::vector<double> finished;           ///< [t]: mass completing in step t + 1
+  std::vector<double> finished_by_state;  ///< [t * S + s]: the same, by the sea state of the completing step
+  std::vector<double> interrupted_by_row; ///< [r]: mass whose work was interrupted in row r, all steps
+  double interruptions = 0.0;             ///< expected number over the run
+  double waiting_steps = 0.0;             ///< expected number over the run
+  double penalty_steps = 0.0;             ///< expected number over the run
+  double remaining = 0.0;                 ///< unfinished mass at the end
+};
+
+/// Propagates `mass` (rows r = p L + d, progress p and delay d with L delay levels; columns
+/// on * S + s; the probability of being unfinished in that phase at the start of a step) until
+/// less than the tail tolerance is unfinished or max_steps is reached.
+[[nodiscard]] TimeStepsRun run_time_steps(const RuleTable& rules, const climate::SeaStateProcess& process,
+                                          Eigen::MatrixXd mass, const TimeStepsRequest& request);
+
+}  // namespace workability::jobs::detail

@@ -1,0 +1,123 @@
+// The level-passage engine (docs/method.md section 7, "Long jobs by level passages") against
+// the time-step engine, the reference, on every shipped chain with every penalty and with
+// hysteresis; where it does not apply it says why, and `automatic` falls back to time steps.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "climate/io/climate_reader.hpp"
+#include "jobs/job_duration.hpp"
+#include "jobs/level_passages.hpp"
+#include "test_support.hpp"
+
+using namespace workability;
+using namespace workability::jobs;
+
+namespace {
+
+JobModel job_of(std::size_t states, std::size_t stop_k, std::size_t resume_k, double work_h, const std::string& penalty) {
+  JobModel job;
+  job.work_h = work_h;
+  for (std::size_t s = 0; s < states; ++s) {
+    job.stop_workable.push_back(s < stop_k);
+    job.resume_workable.push_back(s < resume_k);
+  }
+  const PenaltyRule rule = parse_penalty(penalty, "--penalty", "");
+  job.penalty = rule.kind;
+  job.penalty_h = rule.hours;
+  return job;
+}
+
+ExactOptions with(ExactAlgorithm algorithm) {
+  ExactOptions o;
+  o.algorithm = algorithm;
+  return o;
+}
+
+// Over the grid points both resolve (each ends where less than the tail tolerance is left, so
+// one may stop a step or a few before the other).
+double worst_difference(const DurationDistribution& a, const DurationDistribution& b) {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < std::min(a.pmf.size(), b.pmf.size()); ++k) worst = std::max(worst, std::abs(a.pmf[k] - b.pmf[k]));
+  return worst;
+}
+
+struct Chain {
+  std::string name;
+  climate::SeaStateProcess process;
+  std::size_t stop_k, resume_k;
+};
+
+std::vector<Chain> shipped_chains() {
+  const auto marin = climate::read_climate((test::source_dir() / "climates/northsea-marin1986").string());
+  const auto nora3 = climate::read_climate((test::source_dir() / "climates/northsea-nora3-2000").string());
+  return {{"marin", climate::stationary_process(marin.require_chain()), 3, 3},
+          {"marin hysteresis", climate::stationary_process(marin.require_chain()), 3, 2},
+          {"nora3", climate::stationary_process(nora3.require_chain()), 4, 4},
+          {"nora3 hysteresis", climate::stationary_process(nora3.require_chain()), 4, 3}};
+}
+
+}  // namespace
+
+TEST(LevelPassages, EqualTheTimeStepEngineOnEveryShippedChainPenaltyAndHysteresis) {
+  for (const Chain& c : shipped_chains()) {
+    const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
+    for (const std::string penalty : {"none", "lost-work:12", "lost-work:24", "restart-delay:6"}) {
+      const JobModel job = job_of(c.process.state_count(), c.stop_k, c.resume_k, 6001.0, penalty);
+      const auto outcome = detail::level_passage_distribution(job, c.process, start, with(ExactAlgorithm::level_passages));
+      ASSERT_TRUE(outcome.distribution.has_value()) << c.name << " " << penalty << ": " << outcome.reason;
+      const DurationDistribution& fast = *outcome.distribution;
+      const auto reference = exact_distribution(job, c.process, start, with(ExactAlgorithm::time_steps));
+      const std::string label = c.name + " " + penalty;
+      EXPECT_LT(worst_difference(fast, reference), 1e-12) << label;
+      EXPECT_EQ(fast.shortfall_h, reference.shortfall_h) << label;
+      EXPECT_NEAR(mean_h(fast), mean_h(reference), 1e-9 * mean_h(reference)) << label;
+      EXPECT_NEAR(fast.mean_interruptions, reference.mean_interruptions, 1e-9 * (1.0 + reference.mean_interruptions)) << label;
+      EXPECT_NEAR(fast.mean_waiting_h, reference.mean_waiting_h, 1e-9 * (1.0 + reference.mean_waiting_h)) << label;
+      EXPECT_NEAR(fast.mean_penalty_h, reference.mean_penalty_h, 1e-9 * (1.0 + reference.mean_penalty_h)) << label;
+      EXPECT_LT(fast.tail_mass, 1e-10) << label;
+      EXPECT_LT(std::abs(fast.tail_mass - reference.tail_mass), 1e-10) << label;
+      EXPECT_LE(outcome.floor_bound, 1e-12) << label;
+      if (penalty.rfind("lost-work", 0) != 0) {
+        EXPECT_EQ(outcome.floor_bound, 0.0) << label;  // progress never falls
+      }
+    }
+  }
+}
+
+TEST(LevelPassages, ResultsDoNotDependOnTheThreadCount) {
+  const Chain c = shipped_chains().front();
+  const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
+  const JobModel job = job_of(8, 3, 3, 4000.0, "lost-work:24");
+  ExactOptions one = with(ExactAlgorithm::level_passages), two = one;
+  two.threads = 2;
+  const auto a = exact_distribution(job, c.process, start, one), b = exact_distribution(job, c.process, start, two);
+  EXPECT_EQ(a.pmf, b.pmf);
+  EXPECT_EQ(a.mean_interruptions, b.mean_interruptions);
+}
+
+TEST(LevelPassages, SayWhyTheyDoNotApplyAndAutomaticFallsBackToTimeSteps) {
+  const auto nora3 = climate::read_climate((test::source_dir() / "climates/northsea-nora3-2000").string());
+  ASSERT_TRUE(nora3.monthly.has_value());
+  const auto seasonal = climate::monthly_process(*nora3.monthly, 3, 15);
+  const Eigen::VectorXd start = climate::stationary_distribution(seasonal.matrices.front());
+  const JobModel job = job_of(seasonal.state_count(), 4, 4, 2400.0, "lost-work:12");
+  const auto outcome = detail::level_passage_distribution(job, seasonal, start, with(ExactAlgorithm::level_passages));
+  EXPECT_FALSE(outcome.distribution.has_value());
+  EXPECT_NE(outcome.reason.find("seasonal"), std::string::npos) << outcome.reason;
+  EXPECT_THROW((void)exact_distribution(job, seasonal, start, with(ExactAlgorithm::level_passages)), std::invalid_argument);
+  EXPECT_EQ(exact_distribution(job, seasonal, start).pmf, exact_distribution(job, seasonal, start, with(ExactAlgorithm::time_steps)).pmf);
+
+  // A short job: the floor of lost work reaches most of it.
+  const Chain c = shipped_chains().front();
+  const Eigen::VectorXd calm = climate::stationary_distribution(c.process.matrices.front());
+  const JobModel short_job = job_of(8, 3, 3, 240.0, "lost-work:24");
+  const auto short_outcome = detail::level_passage_distribution(short_job, c.process, calm, with(ExactAlgorithm::level_passages));
+  EXPECT_FALSE(short_outcome.distribution.has_value());
+  EXPECT_NE(short_outcome.reason.find("shorter than"), std::string::npos) << short_outcome.reason;
+  EXPECT_EQ(exact_distribution(short_job, c.process, calm).pmf,
+            exact_distribution(short_job, c.process, calm, with(ExactAlgorithm::time_steps)).pmf);
+}
