@@ -139,7 +139,8 @@ Passages run_passages(const JobModel& job, const climate::SeaStateProcess& proce
 }  // namespace
 
 LevelPassageOutcome level_passage_distribution(const JobModel& job, const climate::SeaStateProcess& process,
-                                               const Eigen::VectorXd& start_probability, const ExactOptions& options) {
+                                               const Eigen::VectorXd& start_probability, const ExactOptions& options,
+                                               long levels) {
   LevelPassageOutcome outcome;
   if (process.matrices.size() != 1 || process.schedule.size() != 1) {
     outcome.reason = "the process is seasonal (the passage between levels depends on the date)";
@@ -171,7 +172,7 @@ LevelPassageOutcome level_passage_distribution(const JobModel& job, const climat
 
   // 1. K: enough levels below that the floor of lost work is out of reach (docs/method.md
   //    section 7). Without lost work progress never falls and one level suffices.
-  long K = lost_steps > 0 ? std::max<long>(8 * lost_steps, 32) : 1;
+  long K = levels > 0 ? levels : lost_steps > 0 ? std::max<long>(8 * lost_steps, 32) : 1;
   Passages passages;
   for (int attempt = 0;; ++attempt) {
     if (4 * K > n) {
@@ -181,7 +182,7 @@ LevelPassageOutcome level_passage_distribution(const JobModel& job, const climat
     passages = run_passages(job, process, hits, K, lost_steps, 0.4 * budget / static_cast<double>(n - K), options.max_steps,
                             options.threads);
     outcome.floor_bound = static_cast<double>(n - K) * passages.floor_per_passage;
-    if (outcome.floor_bound <= 0.4 * budget) break;
+    if (outcome.floor_bound <= 0.4 * budget || levels > 0) break;
     if (attempt == 3) {
       outcome.reason = fmt::format("the floor of lost work is felt {} levels up ({:.3g} per passage)", K, passages.floor_per_passage);
       return outcome;
@@ -213,13 +214,13 @@ LevelPassageOutcome level_passage_distribution(const JobModel& job, const climat
   // Series by the time beyond the work (d = steps - levels gained), by hit state.
   const auto w = static_cast<Eigen::Index>(hits.size());
   const auto wz = static_cast<std::size_t>(w);
-  auto by_state = [&](const TimeStepsRun& run, long levels, std::vector<std::vector<double>>& series) {
+  auto by_state = [&](const TimeStepsRun& run, long gained, std::vector<std::vector<double>>& series) {
     series.assign(wz, {});
     for (std::size_t t = 0; t < run.finished.size(); ++t)
       for (int s = 0; s < S; ++s) {
         const double x = run.finished_by_state[t * static_cast<std::size_t>(S) + static_cast<std::size_t>(s)];
         if (x == 0.0) continue;
-        const long d = static_cast<long>(t) + 1 - levels;
+        const long d = static_cast<long>(t) + 1 - gained;
         if (hit_index[static_cast<std::size_t>(s)] < 0 || d < 0) throw std::logic_error("level passages: a level reached where no work is done");
         auto& v = series[static_cast<std::size_t>(hit_index[static_cast<std::size_t>(s)])];
         if (v.size() <= static_cast<std::size_t>(d)) v.resize(static_cast<std::size_t>(d) + 1, 0.0);

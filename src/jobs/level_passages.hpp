@@ -34,9 +34,10 @@ struct LevelPassageOutcome {
 };
 
 /// The inputs as exact_distribution() checks them. With `automatic`, returns no distribution
-/// when the time-step engine would be about as fast.
+/// when the time-step engine would be about as fast. `levels` > 0 fixes K instead of choosing
+/// it by the floor bound (for tests of that bound; the bound is still reported).
 [[nodiscard]] LevelPassageOutcome level_passage_distribution(const JobModel& job, const climate::SeaStateProcess& process,
                                                              const Eigen::VectorXd& start_probability,
-                                                             const ExactOptions& options);
+                                                             const ExactOptions& options, long levels = 0);
 
 }  // namespace workability::jobs::detail

@@ -88,6 +88,28 @@ TEST(LevelPassages, EqualTheTimeStepEngineOnEveryShippedChainPenaltyAndHysteresi
   }
 }
 
+// With too few levels below, passages from low levels feel the floor of lost work and the
+// distribution is wrong; the reported bound must cover the error: half the L1 distance (the
+// total variation) is at most the probability that any passage differs from the table's.
+TEST(LevelPassages, TheFloorBoundCoversTheErrorOfTooFewLevels) {
+  const Chain c = shipped_chains().front();
+  const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
+  const JobModel job = job_of(8, 3, 3, 2400.0, "lost-work:24");
+  const auto reference = exact_distribution(job, c.process, start, with(ExactAlgorithm::time_steps));
+  for (const long levels : {24L, 48L, 96L, 192L}) {
+    const auto outcome = detail::level_passage_distribution(job, c.process, start, with(ExactAlgorithm::level_passages), levels);
+    ASSERT_TRUE(outcome.distribution.has_value()) << outcome.reason;
+    double l1 = 0.0;
+    for (std::size_t k = 0; k < std::max(reference.pmf.size(), outcome.distribution->pmf.size()); ++k)
+      l1 += std::abs((k < reference.pmf.size() ? reference.pmf[k] : 0.0) -
+                     (k < outcome.distribution->pmf.size() ? outcome.distribution->pmf[k] : 0.0));
+    EXPECT_LE(0.5 * l1, outcome.floor_bound + 1e-10) << levels;
+    if (levels == 24) {
+      EXPECT_GT(0.5 * l1, 1e-6);  // the floor is felt: the check has teeth
+    }
+  }
+}
+
 TEST(LevelPassages, ResultsDoNotDependOnTheThreadCount) {
   const Chain c = shipped_chains().front();
   const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
