@@ -24,6 +24,7 @@ using ComplexMatrix = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic>;
 
 // Jobs shorter than this [steps of work] go step by step under `automatic` without trying.
 constexpr long kShortestAutomatic = 64;
+constexpr std::size_t kLongestAutomaticPassage = 100'000;
 // The longest Fourier grid tried [steps]; beyond it the time-step engine is used.
 constexpr std::size_t kLongestTransform = std::size_t{1} << 24;
 
@@ -172,6 +173,10 @@ LevelPassageOutcome level_passage_distribution(const JobModel& job, const climat
 
   // 1. K: enough levels below that the floor of lost work is out of reach (docs/method.md
   //    section 7). Without lost work progress never falls and one level suffices.
+  // Under `automatic` a passage that has not ended in kLongestAutomaticPassage steps (a sea
+  // state that traps the job, say) sends the job to the time-step engine without more cost.
+  const std::size_t passage_steps =
+      options.algorithm == ExactAlgorithm::automatic ? std::min(options.max_steps, kLongestAutomaticPassage) : options.max_steps;
   long K = levels > 0 ? levels : lost_steps > 0 ? std::max<long>(8 * lost_steps, 32) : 1;
   Passages passages;
   for (int attempt = 0;; ++attempt) {
@@ -179,7 +184,7 @@ LevelPassageOutcome level_passage_distribution(const JobModel& job, const climat
       outcome.reason = fmt::format("the job ({} steps of work) is shorter than four times the {} levels the floor of lost work reaches", n, K);
       return outcome;
     }
-    passages = run_passages(job, process, hits, K, lost_steps, 0.4 * budget / static_cast<double>(n - K), options.max_steps,
+    passages = run_passages(job, process, hits, K, lost_steps, 0.4 * budget / static_cast<double>(n - K), passage_steps,
                             options.threads);
     outcome.floor_bound = static_cast<double>(n - K) * passages.floor_per_passage;
     if (outcome.floor_bound <= 0.4 * budget || levels > 0) break;
@@ -260,7 +265,14 @@ LevelPassageOutcome level_passage_distribution(const JobModel& job, const climat
   const Jet total = multiply(reach, power(step, m));
   const double f0 = total.v0.sum(), mean = total.v1.sum() / f0;
   const double variance = std::max(0.0, 2.0 * total.v2.sum() / f0 + mean - mean * mean);
-  std::size_t N = smooth_length(mean + 20.0 * std::sqrt(variance) + 32.0);
+  // A job that may never finish (a sea state that traps it) leaves mass in no passage's series;
+  // the time-step engine reports that as its unresolved tail.
+  const double span = mean + 20.0 * std::sqrt(variance) + 32.0;
+  if (!(f0 > 1.0 - 1e-6) || !std::isfinite(span) || span > static_cast<double>(kLongestTransform)) {
+    outcome.reason = fmt::format("the passages resolve only {:.6g} of the probability, or spread beyond the longest Fourier grid", f0);
+    return outcome;
+  }
+  std::size_t N = smooth_length(span);
 
   if (options.algorithm == ExactAlgorithm::automatic) {
     // Operation counts: the time-step engine carries every row over the horizon; this one

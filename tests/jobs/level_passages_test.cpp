@@ -143,3 +143,55 @@ TEST(LevelPassages, SayWhyTheyDoNotApplyAndAutomaticFallsBackToTimeSteps) {
   EXPECT_EQ(exact_distribution(short_job, c.process, calm).pmf,
             exact_distribution(short_job, c.process, calm, with(ExactAlgorithm::time_steps)).pmf);
 }
+
+// Random chains of 2..6 states (some entries zero, some rows absorbing), random stop and resume
+// limits, penalties and job lengths: level passages, wherever they apply, give the reference's
+// distribution; where they do not, they say why instead of failing.
+TEST(LevelPassages, AgreeWithTheReferenceOnRandomChains) {
+  std::uint64_t state = 12345;
+  auto uniform = [&state]() {  // SplitMix64, so the cases are the same on every platform
+    state += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  };
+  int applied = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto S = static_cast<Eigen::Index>(2 + static_cast<int>(uniform() * 5));
+    Eigen::MatrixXd P(S, S);
+    for (Eigen::Index i = 0; i < S; ++i) {
+      for (Eigen::Index j = 0; j < S; ++j) P(i, j) = uniform() < 0.3 ? 0.0 : uniform();
+      P(i, i) += 0.5;
+      P(i, (i + 1) % S) += 0.05;  // a ring keeps the chain irreducible
+      P(i, (i + S - 1) % S) += 0.05;
+      if (trial % 10 == 3 && i == S - 1) P.row(i).setZero(), P(i, i) = 1.0;  // an absorbing storm
+      P.row(i) /= P.row(i).sum();
+    }
+    climate::MarkovChain chain;
+    chain.time_step_h = 1.0;
+    chain.transition = P;
+    const auto process = climate::stationary_process(chain);
+    Eigen::VectorXd start = Eigen::VectorXd::Constant(S, 1.0 / static_cast<double>(S));
+    const auto stop_k = static_cast<std::size_t>(1 + static_cast<int>(uniform() * static_cast<double>(S - 1)));
+    const auto resume_k = static_cast<std::size_t>(1 + static_cast<int>(uniform() * static_cast<double>(stop_k)));
+    const char* penalties[] = {"none", "lost-work:3", "lost-work:8", "restart-delay:4"};
+    const std::string penalty = penalties[trial % 4];
+    const JobModel job = job_of(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 200.0 + 40.0 * trial, penalty);
+    ExactOptions o = with(ExactAlgorithm::level_passages);
+    o.max_steps = 20'000;
+    const auto outcome = detail::level_passage_distribution(job, process, start, o);
+    const std::string label = "trial " + std::to_string(trial) + " " + penalty;
+    if (!outcome.distribution) {
+      EXPECT_FALSE(outcome.reason.empty()) << label;
+      continue;
+    }
+    ++applied;
+    ExactOptions r = o;
+    r.algorithm = ExactAlgorithm::time_steps;
+    const auto reference = exact_distribution(job, process, start, r);
+    EXPECT_LT(worst_difference(*outcome.distribution, reference), 1e-11) << label;
+    EXPECT_NEAR(outcome.distribution->tail_mass, reference.tail_mass, 1e-9) << label;
+  }
+  EXPECT_GE(applied, 15);  // lost work on a weakly drifting chain is felt far up: those fall back
+}
