@@ -49,9 +49,8 @@ std::int64_t parse_time_step(const std::string& text) {
     number.pop_back();
   }
   const auto v = workability::csv::to_number(number);
-  if (!v || !(*v > 0.0) || std::abs(*v * scale - std::round(*v * scale)) > 1e-6)
-    throw workability::InputError("--dt", "", "expected a time step such as 2h, 3h or 30min, got '" + text + "'");
-  return static_cast<std::int64_t>(std::llround(*v * scale));
+  if (!v) throw workability::InputError("--dt", "", "expected a time step such as 2h, 3h or 30min, got '" + text + "'");
+  return workability::climate::series::time_step_seconds(*v * scale / 3600.0, "--dt", "");
 }
 
 void run(const FromSeriesOptions& o, const workability::Progress& progress) {

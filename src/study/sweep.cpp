@@ -50,20 +50,8 @@ climate::series::SeriesClimateOptions read_series_climate(const TomlTable& t) {
   t.check_keys({"classes", "time_step_h", "resample", "chain", "monthly", "min_row_transitions", "min_row_exits"});
   SeriesClimateOptions o;
   o.class_limits_m = t.numbers("classes");
-  if (o.class_limits_m.size() < 2 || o.class_limits_m.front() != 0.0)
-    throw InputError(t.file(), t.field("classes"), "expected at least two class lower limits [m], the first 0");
-  for (std::size_t i = 1; i < o.class_limits_m.size(); ++i)
-    if (!(o.class_limits_m[i] > o.class_limits_m[i - 1]))
-      throw InputError(t.file(), t.field("classes"), fmt::format("class limits must ascend: {:g} after {:g}", o.class_limits_m[i],
-                                                                  o.class_limits_m[i - 1]));
-  if (o.class_limits_m.size() > climate::max_sea_states)
-    throw InputError(t.file(), t.field("classes"), fmt::format("more than {} classes", climate::max_sea_states));
-  if (const auto dt = t.optional_number("time_step_h")) {
-    const double seconds = *dt * 3600.0;
-    if (!(*dt >= 1.0 / 60.0 && *dt <= 744.0) || std::abs(seconds - std::round(seconds)) > 1e-6)
-      throw InputError(t.file(), t.field("time_step_h"), fmt::format("{:g} h: expected a whole number of seconds from 1/60 to 744 h", *dt));
-    o.time_step_s = std::llround(seconds);
-  }
+  check_class_limits(o.class_limits_m, t.file(), t.field("classes"));
+  if (const auto dt = t.optional_number("time_step_h")) o.time_step_s = time_step_seconds(*dt, t.file(), t.field("time_step_h"));
   if (const auto r = t.optional_string("resample")) o.resample = parse_resample_rule(*r, t.file(), t.field("resample"));
   if (const auto c = t.optional_string("chain")) o.chain = parse_chain_estimator(*c, t.file(), t.field("chain"));
   o.monthly = t.optional_boolean("monthly").value_or(false);

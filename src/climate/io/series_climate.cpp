@@ -92,6 +92,13 @@ SeriesScatter series_scatter(const TimeSeries& series, const SeriesClimateOption
 
 }  // namespace
 
+std::int64_t time_step_seconds(double hours, const std::string& file, const std::string& where) {
+  const double seconds = hours * 3600.0;
+  if (!(hours >= 1.0 / 60.0 && hours <= 744.0) || std::abs(seconds - std::round(seconds)) > 1e-6)
+    throw InputError(file, where, fmt::format("{:g} h: expected a whole number of seconds from 1/60 to 744 h", hours));
+  return std::llround(seconds);
+}
+
 SeriesClimateEstimate estimate_series_climate(const TimeSeries& input, const SeriesClimateOptions& o) {
   if (o.class_limits_m.size() < 2) throw InputError("--classes", "", "expected at least two class limits");
   SeriesClimateEstimate e;

@@ -25,6 +25,10 @@ enum class ChainEstimator { full, rothkopf };
 [[nodiscard]] ChainEstimator parse_chain_estimator(const std::string& text, const std::string& file,
                                                    const std::string& where);
 
+/// A climate time step [h] as whole seconds, from 1 minute to 744 h (a month); InputError
+/// naming `file` and `where` otherwise.
+[[nodiscard]] std::int64_t time_step_seconds(double hours, const std::string& file, const std::string& where);
+
 struct SeriesClimateOptions {
   std::string name;                        ///< climate name (climate.toml)
   std::int64_t time_step_s = 0;            ///< climate step [s]; 0: the series' own step

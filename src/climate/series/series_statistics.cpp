@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "climate/io/climate_reader.hpp"
 #include "climate/rothkopf.hpp"
 #include "core/csv.hpp"
 #include "core/error.hpp"
@@ -84,11 +85,19 @@ TimeSeries resample(const TimeSeries& series, std::int64_t step_s, ResampleRule 
 
 // ---------------------------------------------------------------- classes
 
-std::vector<double> parse_class_limits(const std::string& text, const std::string& file, const std::string& where) {
-  const std::vector<double> limits = csv::parse_number_list(text, file, csv::Order::strictly_ascending, "wave heights in m");
+void check_class_limits(const std::vector<double>& limits, const std::string& file, const std::string& where) {
   if (limits.size() < 2) throw InputError(file, where, "expected at least two class limits (two sea states), e.g. 0,1,2");
   if (limits.front() != 0.0)
     throw InputError(file, where, fmt::format("the first class limit must be 0 m (every wave height needs a class), got {}", limits.front()));
+  for (std::size_t i = 1; i < limits.size(); ++i)
+    if (!(limits[i] > limits[i - 1]))
+      throw InputError(file, where, fmt::format("class limits must ascend: {:g} after {:g}", limits[i], limits[i - 1]));
+  if (limits.size() > max_sea_states) throw InputError(file, where, fmt::format("more than {} classes", max_sea_states));
+}
+
+std::vector<double> parse_class_limits(const std::string& text, const std::string& file, const std::string& where) {
+  const std::vector<double> limits = csv::parse_number_list(text, file, csv::Order::strictly_ascending, "wave heights in m");
+  check_class_limits(limits, file, where);
   return limits;
 }
 

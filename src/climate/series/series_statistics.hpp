@@ -52,6 +52,9 @@ enum class ResampleRule {
 /// limits[i] <= Hs < limits[i + 1], the last class unbounded. InputError naming `field`.
 [[nodiscard]] std::vector<double> parse_class_limits(const std::string& text, const std::string& file,
                                                      const std::string& where);
+/// Checks class lower limits [m] however they were read: at least two, the first 0, strictly
+/// ascending, at most max_sea_states; InputError naming `file` and `where`.
+void check_class_limits(const std::vector<double>& lower_limits_m, const std::string& file, const std::string& where);
 /// The state (0-based) of a wave height.
 [[nodiscard]] int state_of(const std::vector<double>& lower_limits_m, double hs_m);
 
