@@ -240,11 +240,15 @@ bool operation_on_path(const OperationOnStates& op, std::span<const int> states,
   return true;
 }
 
+double completed_probability(const OperationDistribution& d) {
+  double mass = 0.0;
+  for (double x : d.completed.pmf) mass += x;
+  return mass;
+}
+
 jobs::DurationDistribution conditional(const OperationDistribution& d) {
   jobs::DurationDistribution c = d.completed;
-  double mass = 0.0;
-  for (double x : c.pmf) mass += x;
-  const double total = mass + c.tail_mass;
+  const double total = completed_probability(d) + c.tail_mass;
   if (total > 0.0) {
     for (double& x : c.pmf) x /= total;
     c.tail_mass /= total;

@@ -94,6 +94,10 @@ struct OperationDistribution {
   std::vector<double> mean_step_h;  ///< mean time spent in each step [h], over all realisations
 };
 
+/// P(completed within the horizon): the sum of the completed pmf. Zero means no statistic of
+/// the completed operations exists (reported empty, not 0).
+[[nodiscard]] double completed_probability(const OperationDistribution& d);
+
 /// The distribution of completed operations, normalised to one (tail scaled alike).
 [[nodiscard]] jobs::DurationDistribution conditional(const OperationDistribution& d);
 

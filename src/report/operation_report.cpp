@@ -23,9 +23,7 @@ std::optional<double> completed_quantile_h(const operations::OperationRun& run, 
 
 void write_duration_cells(csv::Writer& w, const operations::OperationRun& r) {
   // Nothing completed (every realisation failed, or beyond the horizon): no statistic, not 0.
-  double completed = 0.0;
-  for (double x : r.distribution.completed.pmf) completed += x;
-  const bool any = completed > 0.0;
+  const bool any = operations::completed_probability(r.distribution) > 0.0;
   w.cell(any ? std::optional<double>(r.mean_h) : std::nullopt).cell(any ? std::optional<double>(r.std_h) : std::nullopt);
   for (double p : {0.1, 0.5, 0.9}) w.cell(completed_quantile_h(r, p));
   w.cell(r.distribution.mean_waiting_h).cell(r.distribution.mean_penalty_h).cell(r.distribution.mean_interruptions);

@@ -267,8 +267,7 @@ std::vector<SiteOutcome> sweep_sites(const SweepSpec& spec, const SweepVessels& 
               vessel_operation(*study.operation, *operation, climate, study.vessels[v].name, table, spec.file, Progress{true}, notes);
           for (const operations::OperationRun& run : op.runs) {
             const jobs::DurationDistribution completed = operations::conditional(run.distribution);
-            double mass = 0.0;
-            for (const double x : run.distribution.completed.pmf) mass += x;
+            const double mass = operations::completed_probability(run.distribution);
             const double nan = std::numeric_limits<double>::quiet_NaN();
             o.operation_rows.push_back({i, v, run.start_month, run.method, run.rule, mass > 0.0 ? run.mean_h : nan,
                                         mass > 0.0 ? quantile_or_nan(completed, 0.1) : nan,
