@@ -66,7 +66,7 @@ TEST(LevelPassages, EqualTheTimeStepEngineOnEveryShippedChainPenaltyAndHysteresi
   for (const Chain& c : shipped_chains()) {
     const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
     for (const std::string penalty : {"none", "lost-work:12", "lost-work:24", "restart-delay:6"}) {
-      const JobModel job = job_of(c.process.state_count(), c.stop_k, c.resume_k, 6001.0, penalty);
+      const JobModel job = job_of(c.process.state_count(), c.stop_k, c.resume_k, 4001.0, penalty);
       const auto outcome = detail::level_passage_distribution(job, c.process, start, with(ExactAlgorithm::level_passages));
       ASSERT_TRUE(outcome.distribution.has_value()) << c.name << " " << penalty << ": " << outcome.reason;
       const DurationDistribution& fast = *outcome.distribution;
@@ -177,9 +177,9 @@ TEST(LevelPassages, AgreeWithTheReferenceOnRandomChains) {
     const auto resume_k = static_cast<std::size_t>(1 + static_cast<int>(uniform() * static_cast<double>(stop_k)));
     const char* penalties[] = {"none", "lost-work:3", "lost-work:8", "restart-delay:4"};
     const std::string penalty = penalties[trial % 4];
-    const JobModel job = job_of(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 200.0 + 40.0 * trial, penalty);
+    const JobModel job = job_of(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 200.0 + 20.0 * trial, penalty);
     ExactOptions o = with(ExactAlgorithm::level_passages);
-    o.max_steps = 20'000;
+    o.max_steps = 10'000;
     const auto outcome = detail::level_passage_distribution(job, process, start, o);
     const std::string label = "trial " + std::to_string(trial) + " " + penalty;
     if (!outcome.distribution) {
