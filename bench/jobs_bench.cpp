@@ -6,7 +6,8 @@
 // chain (target < 100 ms; the engine takes level passages, docs/method.md section 7, "Long jobs
 // by level passages"; the time-step reference beside it) and a 240 h job on the hourly ERA5
 // chain with 61 classes of 0.1 m counted from ../shared/data (target < 50 ms; skipped when the
-// data is absent).
+// data is absent; the one-pass engine of docs/method.md section 7, with the reference engine
+// beside it).
 // Run: build/bench/bench_jobs
 #include <benchmark/benchmark.h>
 
@@ -17,6 +18,8 @@
 #include "climate/io/series_reader.hpp"
 #include "climate/series/series_statistics.hpp"
 #include "jobs/job_duration.hpp"
+#include "jobs/job_rules.hpp"
+#include "jobs/time_steps.hpp"
 
 namespace {
 
@@ -100,6 +103,26 @@ void ExactDistribution_Era5Hourly61_240h_LostWork24(benchmark::State& state) {
   state.counters["states"] = static_cast<double>(k->process.state_count());
 }
 BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24)->Unit(benchmark::kMillisecond);
+
+// The same job by the reference engine, column by column, which the one-pass engine replaces
+// (docs/method.md section 7, "One pass per step").
+void ExactDistribution_Era5Hourly61_240h_LostWork24_ReferenceEngine(benchmark::State& state) {
+  using namespace workability::jobs;
+  const Case* k = era5_case();
+  if (!k) {
+    state.SkipWithError("../shared/data/metocean is absent");
+    return;
+  }
+  const detail::RuleTable rules = detail::compile_rules(k->job, k->process.time_step_h);
+  detail::TimeStepsRequest request;
+  request.by_columns = true;
+  for (auto _ : state) {
+    Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(rules.phases / 2, 2 * rules.states);
+    mass.row(0).head(rules.states) = k->start.transpose();
+    benchmark::DoNotOptimize(detail::run_time_steps(rules, k->process, std::move(mass), request));
+  }
+}
+BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24_ReferenceEngine)->Unit(benchmark::kMillisecond);
 
 void MonteCarlo_Marin8_240h_LostWork24(benchmark::State& state) {
   const Case k = marin_case();

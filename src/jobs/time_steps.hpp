@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 #include "climate/markov_chain.hpp"
+#include "jobs/column_rules.hpp"
 #include "jobs/job_rules.hpp"
 
 namespace workability::jobs::detail {
@@ -23,6 +24,9 @@ struct TimeStepsRequest {
   long first_progress = 0;
   bool finished_by_state = false;   ///< also split each step's completed mass by sea state
   bool interrupted_by_row = false;  ///< also sum the interrupted mass per phase row over all steps
+  /// Run the reference engine, column by column, even where the one-pass engine (fused_steps.hpp)
+  /// applies; the tests compare the two.
+  bool by_columns = false;
 };
 
 struct TimeStepsRun {
@@ -33,12 +37,37 @@ struct TimeStepsRun {
   double waiting_steps = 0.0;             ///< expected number over the run
   double penalty_steps = 0.0;             ///< expected number over the run
   double remaining = 0.0;                 ///< unfinished mass at the end
+  bool one_pass = false;                  ///< true if the one-pass engine ran (fused_steps.hpp)
 };
 
 /// Propagates `mass` (rows r = p L + d, progress p and delay d with L delay levels; columns
 /// on * S + s; the probability of being unfinished in that phase at the start of a step) until
 /// less than the tail tolerance is unfinished or max_steps is reached.
+/// The one-pass engine where the rules allow it (no restart delay), else the reference engine,
+/// column by column; both give the same distribution to round-off.
 [[nodiscard]] TimeStepsRun run_time_steps(const RuleTable& rules, const climate::SeaStateProcess& process,
                                           Eigen::MatrixXd mass, const TimeStepsRequest& request);
+
+/// A step's completed mass and expected waiting, interruptions and penalty [steps].
+struct StepTally {
+  double finished = 0.0, waiting = 0.0, interruptions = 0.0, penalty = 0.0;
+};
+
+/// The reference engine's work for one step: moves `mass` (rows [0, rows) hold all of it) into
+/// `after` (already zero), marks the columns that receive mass, adds the per-row and per-state
+/// tallies asked for to `out`, and returns the step's tally.
+[[nodiscard]] StepTally work_by_columns(const std::vector<ColumnRule>& columns, int S, const Eigen::MatrixXd& mass, int rows, Eigen::MatrixXd& after,
+                                        std::vector<bool>& after_used, const TimeStepsRequest& request, TimeStepsRun& out);
+
+/// A sum of many terms far smaller than the total, such as a tally over 20,000 steps, whose
+/// plain running sum would lose the small terms' low digits (Neumaier's compensated summation).
+class RunningSum {
+ public:
+  void add(double x);
+  [[nodiscard]] double value() const { return sum_ + carry_; }
+
+ private:
+  double sum_ = 0.0, carry_ = 0.0;
+};
 
 }  // namespace workability::jobs::detail
