@@ -49,6 +49,29 @@ void ExactDistribution_Marin8_240h_LostWork24(benchmark::State& state) {
 }
 BENCHMARK(ExactDistribution_Marin8_240h_LostWork24)->Unit(benchmark::kMillisecond);
 
+// The shipped studies' penalty: 24 h of re-establishing the spread before work resumes.
+void ExactDistribution_Marin8_240h_RestartDelay24(benchmark::State& state) {
+  Case k = marin_case();
+  k.job.penalty = workability::jobs::Penalty::restart_delay;
+  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k.job, k.process, k.start));
+}
+BENCHMARK(ExactDistribution_Marin8_240h_RestartDelay24)->Unit(benchmark::kMillisecond);
+
+void ExactDistribution_Marin8_240h_RestartDelay24_ReferenceEngine(benchmark::State& state) {
+  using namespace workability::jobs;
+  Case k = marin_case();
+  k.job.penalty = Penalty::restart_delay;
+  const detail::RuleTable rules = detail::compile_rules(k.job, k.process.time_step_h);
+  detail::TimeStepsRequest request;
+  request.by_columns = true;
+  for (auto _ : state) {
+    Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(rules.phases / 2, 2 * rules.states);
+    mass.row(0).head(rules.states) = k.start.transpose();
+    benchmark::DoNotOptimize(detail::run_time_steps(rules, k.process, std::move(mass), request));
+  }
+}
+BENCHMARK(ExactDistribution_Marin8_240h_RestartDelay24_ReferenceEngine)->Unit(benchmark::kMillisecond);
+
 void ExactDistribution_Marin8_24000h_LostWork24(benchmark::State& state) {
   Case k = marin_case();
   k.job.work_h = 24'000.0;

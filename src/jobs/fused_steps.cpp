@@ -12,13 +12,14 @@ namespace workability::jobs::detail {
 
 namespace {
 
-// docs/method.md section 7, "One pass per step". Notation: after_t(r, c) is the probability of
-// being unfinished in row r of column c just after step t's work, before the sea state moves;
-// mass_t+1(r, (on, j)) = sum_i after_t(r, (on, i)) P(i, j) is the state at the start of step t + 1;
-// the work of step t + 1 moves row r of column (on, j) to row r + shift of its target column,
-// except for a few rows (the exceptions: lost work's floor, completion). So
-//   after_t+1(r, target) = sum over the columns c = (on, j) feeding the target and over i of
-//                          P(i, j) after_t(r - shift_c, (on, i))
+// docs/method.md section 7, "One pass per step". Here a column is (on, d, s): work on or off,
+// restart delay d still to serve, sea state s; its rows are the progress p. after_t(p, c) is the
+// probability of being unfinished there just after step t's work, before the sea state moves;
+// mass_t+1(p, (on, d, j)) = sum_i after_t(p, (on, d, i)) P(i, j) is the state at the start of
+// step t + 1; the work of step t + 1 moves row p of column (on, d, j) to row p + shift of one
+// target column, except for a few rows (the exceptions: lost work's floor, completion). So
+//   after_t+1(p, target) = sum over the columns c = (on, d, j) feeding the target and over i of
+//                          P(i, j) after_t(p - shift_c, (on, d, i))
 // for every row, plus the exceptions. Each term is one scaled, shifted column; a tile of rows of
 // the result is summed in registers over its terms and written once.
 
@@ -109,7 +110,7 @@ double weighted_total(const double* x, const double* w, int rows) {
 }
 
 // A run of consecutive rows that the step's work sends to one place other than by the column's
-// shift: lost work's floor (rows below P to row 0), the last level (to completion).
+// shift: lost work's floor (progress below P to 0), the last level (to completion).
 struct ExceptionRun {
   int first = 0;                      // the first row
   int count = 0;
@@ -117,12 +118,13 @@ struct ExceptionRun {
   std::vector<double> extra_penalty;  // per row, its step's penalty less the column's (empty: all zero)
 };
 
-// One column (on, j) of the state at the start of a step.
+// One column (on, d, j) of the state at the start of a step.
 struct MassColumn {
-  int target = -1;    // the slot of the after-work column its work feeds
-  int shift = 0;      // row r goes to row r + shift, but for the exceptions
+  int target = -1;      // the after-work column its work feeds (an index of the same kind; later a slot)
+  int shift = 0;        // row p goes to row p + shift, but for the exceptions
   bool shifted = true;  // false: no row goes by a shift (every row is an exception)
-  int state = 0;      // j
+  int state = 0;        // j
+  int on = 0, delay = 0;
   double waiting = 0.0, interruption = 0.0;
   double penalty = 0.0;  // penalty steps of the step, the same on every shifted row
   std::vector<ExceptionRun> exceptions;  // in order of row
@@ -130,7 +132,7 @@ struct MassColumn {
 
 struct Source {
   int slot = 0;
-  double value = 0.0;  // P(i, j): mass column (on, j) = sum of value * after-work slot (on, i)
+  double value = 0.0;  // P(i, j): mass column (on, d, j) = sum of value * after-work slot (on, d, i)
 };
 
 // What one transition matrix makes of the map.
@@ -140,64 +142,87 @@ struct MatrixPlan {
   std::vector<std::vector<Source>> sources;  // per mass column
 };
 
-// Shifts and exceptions of every column, or nothing if an exception falls on a row the shift also
-// fills (a restart delay moves a column's rows by two shifts, r -> r - 1 while the delay is served
-// and r -> r + L after it) or the shifted rows carry different penalties. The shift is the one of
-// the most rows: lost work's floor and completion are then rows shifted out of the column.
-std::optional<std::vector<MassColumn>> mass_columns(const std::vector<ColumnRule>& columns, int S, int R) {
-  std::vector<MassColumn> out(columns.size());
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    const ColumnRule& rule = columns[c];
-    MassColumn& m = out[c];
-    m.state = static_cast<int>(c) % S;
-    m.waiting = rule.waiting;
-    m.interruption = rule.interruption;
-    std::map<int, long> rows_by_shift;
-    for (const Segment& g : rule.segments)
-      if (g.dst >= 0 && !g.reduce) rows_by_shift[g.dst - g.src] += g.len;
-    m.shifted = !rows_by_shift.empty();
-    long most = 0;
-    for (const auto& entry : rows_by_shift)
-      if (entry.second > most) {
-        most = entry.second;
-        m.shift = entry.first;
-      }
-    bool penalty_known = false;
-    struct Row {
-      int row, dst;
-      double penalty;
-    };
-    std::vector<Row> rows;
-    for (const Segment& g : rule.segments)
-      for (int k = 0; k < g.len; ++k) {
-        const int r = g.src + k;
-        const int dst = g.dst < 0 ? -1 : (g.reduce ? g.dst : g.dst + k);
-        const double penalty = rule.penalty.empty() ? 0.0 : rule.penalty[static_cast<std::size_t>(r)];
-        if (m.shifted && dst >= 0 && dst - r == m.shift) {
-          if (!penalty_known) {
-            m.penalty = penalty;
-            penalty_known = true;
-          } else if (penalty != m.penalty) {
+// Columns (on, d, s) are numbered (on L + d) S + s with L delay levels.
+int column_index(int on, int d, int s, int L, int S) { return (on * L + d) * S + s; }
+
+// Every column's target, shift and exceptions, read off the rule table, or nothing if a column
+// feeds two columns, its rows' flags or shifted rows' penalties differ, or an exception falls on
+// a row the shift also fills. The shift is the one of the most rows: lost work's floor and
+// completion are then rows shifted out of the column.
+std::optional<std::vector<MassColumn>> mass_columns(const RuleTable& rules) {
+  const int S = rules.states;
+  const int n = static_cast<int>(rules.steps_needed);
+  const int L = rules.phases / 2 / n;
+  std::vector<MassColumn> out(static_cast<std::size_t>(2 * L * S));
+  struct Row {
+    int p, dst;
+    double penalty;
+  };
+  for (int on = 0; on < 2; ++on)
+    for (int d = 0; d < L; ++d)
+      for (int s = 0; s < S; ++s) {
+        MassColumn& m = out[static_cast<std::size_t>(column_index(on, d, s, L, S))];
+        m.state = s;
+        m.on = on;
+        m.delay = d;
+        std::vector<Row> rows;
+        std::map<int, long> rows_by_shift;
+        for (int p = 0; p < n; ++p) {
+          const Action& a = rules.at((p * 2 + on) * L + d, s);
+          if (p == 0) {
+            m.waiting = a.waiting;
+            m.interruption = a.interruption;
+          } else if (a.waiting != m.waiting || a.interruption != m.interruption) {
             return std::nullopt;
           }
-          continue;
+          int dst = -1;
+          if (a.next_phase >= 0) {
+            const int q = a.next_phase;
+            const int target = column_index((q / L) % 2, q % L, s, L, S);
+            if (m.target >= 0 && target != m.target) return std::nullopt;
+            m.target = target;
+            dst = q / (2 * L);
+            ++rows_by_shift[dst - p];
+          }
+          rows.push_back(Row{p, dst, static_cast<double>(a.penalty_steps)});
         }
-        const int shifted_row = r + m.shift;
-        if (m.shifted && shifted_row >= 0 && shifted_row < R) return std::nullopt;
-        rows.push_back(Row{r, dst, penalty});
+        if (m.target < 0) m.target = column_index(on, d, s, L, S);  // every row completes
+        m.shifted = !rows_by_shift.empty();
+        long most = 0;
+        for (const auto& entry : rows_by_shift)
+          if (entry.second > most) {
+            most = entry.second;
+            m.shift = entry.first;
+          }
+        bool penalty_known = false;
+        std::vector<Row> exceptions;
+        for (const Row& r : rows) {
+          if (m.shifted && r.dst >= 0 && r.dst - r.p == m.shift) {
+            if (!penalty_known) {
+              m.penalty = r.penalty;
+              penalty_known = true;
+            } else if (r.penalty != m.penalty) {
+              return std::nullopt;
+            }
+            continue;
+          }
+          const int shifted_row = r.p + m.shift;
+          if (m.shifted && shifted_row >= 0 && shifted_row < n) return std::nullopt;
+          exceptions.push_back(r);
+        }
+        for (const Row& e : exceptions) {
+          ExceptionRun* last = m.exceptions.empty() ? nullptr : &m.exceptions.back();
+          if (!last || last->dst != e.dst || last->first + last->count != e.p) {
+            m.exceptions.push_back(ExceptionRun{e.p, 0, e.dst, {}});
+            last = &m.exceptions.back();
+          }
+          last->extra_penalty.push_back(e.penalty - m.penalty);
+          ++last->count;
+        }
+        for (ExceptionRun& e : m.exceptions)
+          if (std::all_of(e.extra_penalty.begin(), e.extra_penalty.end(), [](double x) { return x == 0.0; }))
+            e.extra_penalty.clear();
       }
-    for (const Row& e : rows) {
-      ExceptionRun* last = m.exceptions.empty() ? nullptr : &m.exceptions.back();
-      if (!last || last->dst != e.dst || last->first + last->count != e.row) {
-        m.exceptions.push_back(ExceptionRun{e.row, 0, e.dst, {}});
-        last = &m.exceptions.back();
-      }
-      last->extra_penalty.push_back(e.penalty - m.penalty);
-      ++last->count;
-    }
-    for (ExceptionRun& e : m.exceptions)
-      if (std::all_of(e.extra_penalty.begin(), e.extra_penalty.end(), [](double x) { return x == 0.0; })) e.extra_penalty.clear();
-  }
   return out;
 }
 
@@ -220,28 +245,30 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
                                             const TimeStepsRequest& request) {
   if (request.max_steps == 0) return std::nullopt;
   const int S = rules.states;
-  const int R = rules.phases / 2;
-  const int C = 2 * S;
-  auto planned = mass_columns(columns, S, R);
+  const int R = rules.phases / 2;                     // rows of the reference layout, r = p L + d
+  const int n = static_cast<int>(rules.steps_needed);  // rows here: progress p
+  const int L = R / n;
+  const int C = 2 * L * S;
+  auto planned = mass_columns(rules);
   if (!planned) return std::nullopt;
   std::vector<MassColumn> mc = std::move(*planned);
 
   // 1. Slots: the after-work columns some column's work feeds; the others stay zero.
   std::vector<int> slot_of(static_cast<std::size_t>(C), -1), column_of_slot;
   int max_shift = 0, min_shift = 0;
-  for (int c = 0; c < C; ++c) {
-    const int target = columns[static_cast<std::size_t>(c)].target_on * S + c % S;
-    if (slot_of[static_cast<std::size_t>(target)] < 0) {
-      slot_of[static_cast<std::size_t>(target)] = static_cast<int>(column_of_slot.size());
-      column_of_slot.push_back(target);
+  for (MassColumn& col : mc) {
+    const auto target = static_cast<std::size_t>(col.target);
+    if (slot_of[target] < 0) {
+      slot_of[target] = static_cast<int>(column_of_slot.size());
+      column_of_slot.push_back(col.target);
     }
-    MassColumn& col = mc[static_cast<std::size_t>(c)];
-    col.target = slot_of[static_cast<std::size_t>(target)];
+    col.target = slot_of[target];
+    if (!col.shifted) continue;
     max_shift = std::max(max_shift, col.shift);
     min_shift = std::min(min_shift, col.shift);
   }
   const std::size_t slots = column_of_slot.size();
-  const int tile_rows = round_up(R, kTile);
+  const int tile_rows = round_up(n, kTile);
   const int front = round_up(max_shift, 8);
   const auto stride = static_cast<std::ptrdiff_t>(round_up(front + tile_rows - min_shift + kTile, 8));
 
@@ -253,14 +280,13 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     std::vector<std::vector<Term>> terms(slots);
     plan.sources.resize(static_cast<std::size_t>(C));
     for (int c = 0; c < C; ++c) {
-      const int half = c / S * S, j = c % S;
+      const MassColumn& col = mc[static_cast<std::size_t>(c)];
       auto& sources = plan.sources[static_cast<std::size_t>(c)];
       for (int i = 0; i < S; ++i) {
-        const int slot = slot_of[static_cast<std::size_t>(half + i)];
-        if (P(i, j) == 0.0 || slot < 0) continue;
-        sources.push_back(Source{slot, P(i, j)});
+        const int slot = slot_of[static_cast<std::size_t>(column_index(col.on, col.delay, i, L, S))];
+        if (P(i, col.state) == 0.0 || slot < 0) continue;
+        sources.push_back(Source{slot, P(i, col.state)});
       }
-      const MassColumn& col = mc[static_cast<std::size_t>(c)];
       if (!col.shifted) continue;
       for (const Source& s : sources)
         terms[static_cast<std::size_t>(col.target)].push_back(Term{s.slot * stride - col.shift, s.value});
@@ -277,30 +303,34 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   out.one_pass = true;
   if (request.interrupted_by_row) out.interrupted_by_row.assign(static_cast<std::size_t>(R), 0.0);
   RunningSum interruptions, waiting, penalty;
-  const long levels = R / rules.steps_needed;
   const long reach = std::max(0L, request.first_progress);
-  auto rows_at = [&](std::size_t t) {  // rows that can hold mass at the start of step t
-    return static_cast<int>(std::min<long>(R, (reach + static_cast<long>(t) + 1) * levels));
+  auto rows_at = [&](std::size_t t) {  // progress rows that can hold mass at the start of step t
+    return static_cast<int>(std::min<long>(n, reach + static_cast<long>(t) + 1));
   };
   Buffer now(slots, stride, front), next(slots, stride, front);
   std::vector<double> total(slots, 0.0);
   {
-    Eigen::MatrixXd after = Eigen::MatrixXd::Zero(R, C);
-    std::vector<bool> used(static_cast<std::size_t>(C), false);
-    const StepTally first = work_by_columns(columns, S, mass, rows_at(0), after, used, request, out);
+    Eigen::MatrixXd after = Eigen::MatrixXd::Zero(R, 2 * S);
+    std::vector<bool> used(static_cast<std::size_t>(2 * S), false);
+    const StepTally first = work_by_columns(columns, S, mass, rows_at(0) * L, after, used, request, out);
     out.finished.push_back(first.finished);
     interruptions.add(first.interruptions);
     waiting.add(first.waiting);
     penalty.add(first.penalty);
-    for (int col = 0; col < C; ++col) {
-      const int slot = slot_of[static_cast<std::size_t>(col)];
-      if (slot < 0) {
-        if (used[static_cast<std::size_t>(col)]) throw std::logic_error("one-pass steps: mass outside the slots");
-        continue;
-      }
-      std::copy_n(after.col(col).data(), R, now.base + slot * stride);
-      total[static_cast<std::size_t>(slot)] = column_total(now.base + slot * stride, R);
-    }
+    for (int on = 0; on < 2; ++on)
+      for (int d = 0; d < L; ++d)
+        for (int s = 0; s < S; ++s) {
+          const int slot = slot_of[static_cast<std::size_t>(column_index(on, d, s, L, S))];
+          const auto column = after.col(on * S + s);
+          if (slot < 0) {
+            for (int p = 0; p < n; ++p)
+              if (column(p * L + d) != 0.0) throw std::logic_error("one-pass steps: mass outside the slots");
+            continue;
+          }
+          double* x = now.base + slot * stride;
+          for (int p = 0; p < n; ++p) x[p] = column(p * L + d);
+          total[static_cast<std::size_t>(slot)] = column_total(x, n);
+        }
   }
 
   // 4. The steps.
@@ -334,14 +364,15 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     // interrupting columns draw on few sources (the workable states next to the limit).
     if (request.interrupted_by_row)
       for (int c = 0; c < C; ++c) {
-        if (mc[static_cast<std::size_t>(c)].interruption == 0.0 || column_mass[static_cast<std::size_t>(c)] == 0.0) continue;
-        double* tally = out.interrupted_by_row.data();
+        const MassColumn& col = mc[static_cast<std::size_t>(c)];
+        if (col.interruption == 0.0 || column_mass[static_cast<std::size_t>(c)] == 0.0) continue;
+        double* tally = out.interrupted_by_row.data() + col.delay;  // reference row p L + d
         for (const Source& s : plan.sources[static_cast<std::size_t>(c)]) {
           const double* x = now.base + s.slot * stride;
-          for (int r = 0; r < rows; ++r) tally[r] += s.value * x[r];
+          for (int p = 0; p < rows; ++p) tally[p * L] += s.value * x[p];
         }
       }
-    sum_of_terms(now.base, next.base, stride, computed, R, plan.terms.data(), plan.first.data(), slots, partial.data());
+    sum_of_terms(now.base, next.base, stride, computed, n, plan.terms.data(), plan.first.data(), slots, partial.data());
     for (std::size_t a = 0; a < slots; ++a) {
       double sum = 0.0;
       for (int k = 0; k < kTile; ++k) sum += partial[a * kTile + static_cast<std::size_t>(k)];

@@ -20,8 +20,9 @@
 namespace workability::jobs::detail {
 
 /// Runs the steps as run_time_steps() does, or returns nothing where the rules do not have the
-/// form this engine needs (a restart delay's many runs per column, a per-row tally asked for),
-/// and the caller runs the reference engine.
+/// form this engine needs (a column whose rows go to two columns, or by two shifts that overlap),
+/// and the caller runs the reference engine. The job rules of job_rules.cpp always have it; the
+/// check guards the rule table against a change that would break it.
 [[nodiscard]] std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::vector<ColumnRule>& columns,
                                                           const climate::SeaStateProcess& process, const Eigen::MatrixXd& mass,
                                                           const TimeStepsRequest& request);

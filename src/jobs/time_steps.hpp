@@ -43,7 +43,7 @@ struct TimeStepsRun {
 /// Propagates `mass` (rows r = p L + d, progress p and delay d with L delay levels; columns
 /// on * S + s; the probability of being unfinished in that phase at the start of a step) until
 /// less than the tail tolerance is unfinished or max_steps is reached.
-/// The one-pass engine where the rules allow it (no restart delay), else the reference engine,
+/// The one-pass engine (fused_steps.hpp) where the rules have its form, else the reference engine,
 /// column by column; both give the same distribution to round-off.
 [[nodiscard]] TimeStepsRun run_time_steps(const RuleTable& rules, const climate::SeaStateProcess& process,
                                           Eigen::MatrixXd mass, const TimeStepsRequest& request);

@@ -1,7 +1,6 @@
 // The one-pass step engine (docs/method.md section 7, "One pass per step") against the reference
 // engine, column by column, on every shipped chain (stationary and seasonal) with every penalty
-// and with hysteresis, and on random chains; where the one-pass engine does not apply (restart
-// delays, a per-row tally) run_time_steps says so and the reference runs.
+// and with hysteresis, and on random chains.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -111,20 +110,19 @@ TEST(OnePassSteps, EqualTheReferenceOnEveryShippedChainPenaltyAndHysteresis) {
         const std::string label = chain.name + " " + penalty + " " + std::to_string(work_h) + " h";
         const auto fast = run(c, false), reference = run(c, true);
         EXPECT_FALSE(reference.one_pass) << label;
-        // A restart delay moves each column's rows by several shifts: the reference runs.
-        EXPECT_EQ(fast.one_pass, penalty.rfind("restart-delay", 0) != 0 || work_h == 1.0) << label;
+        EXPECT_TRUE(fast.one_pass) << label;
         one_pass += fast.one_pass ? 1 : 0;
         expect_same_run(fast, reference, label);
         EXPECT_GT(reference.finished.size(), 10u) << label;  // the comparison has teeth
       }
-  EXPECT_GE(one_pass, 45);
+  EXPECT_EQ(one_pass, 60);
 }
 
 // As a level passage runs them: mass that starts part-way up, split by the completing sea state.
 TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
   const auto marin = climate::read_climate((test::source_dir() / "climates/northsea-marin1986").string());
   const auto process = climate::stationary_process(marin.require_chain());
-  for (const std::string penalty : {"none", "lost-work:24"}) {
+  for (const std::string penalty : {"none", "lost-work:24", "restart-delay:6"}) {
     Case c;
     c.process = &process;
     c.start = process.matrices.front().row(1).transpose();
@@ -192,7 +190,6 @@ TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
     }
     return P;
   };
-  int one_pass = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const auto S = static_cast<Eigen::Index>(2 + static_cast<int>(uniform() * 8));
     climate::SeaStateProcess process;
@@ -215,13 +212,9 @@ TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
     c.max_steps = 5'000;
     const std::string label = "trial " + std::to_string(trial) + " " + penalty + " " + std::to_string(c.job.work_h) + " h";
     const auto fast = run(c, false), reference = run(c, true);
-    one_pass += fast.one_pass ? 1 : 0;
-    if (penalty.rfind("restart-delay", 0) != 0) {
-      EXPECT_TRUE(fast.one_pass) << label;
-    }
+    EXPECT_TRUE(fast.one_pass) << label;
     expect_same_run(fast, reference, label);
   }
-  EXPECT_GE(one_pass, 30);
 }
 
 // The hourly ERA5 South China Sea series of the shared data in 61 classes of 0.1 m (as
