@@ -4,7 +4,7 @@
 // non-zero of the transition matrix. Here the sea state's move and the next step's work are one
 // linear map: each column of the state after a step's work is a sum of shifted columns of the
 // state after the previous step's work, computed a tile of rows at a time in registers, with the
-// few rows the work sends elsewhere (the floor of lost work, completion) handled one by one.
+// few rows the work sends elsewhere (the floor of lost work, completion) added a run at a time.
 #pragma once
 
 #include <optional>
