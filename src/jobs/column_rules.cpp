@@ -51,14 +51,4 @@ std::vector<ColumnRule> column_rules(const RuleTable& rules) {
   return out;
 }
 
-
-int destination_row(const ColumnRule& column, int r) {
-  for (const Segment& g : column.segments)
-    if (r >= g.src && r < g.src + g.len) {
-      if (g.dst < 0) return -1;
-      return g.reduce ? g.dst : g.dst + (r - g.src);
-    }
-  throw std::out_of_range("destination_row: row outside the column");
-}
-
 }  // namespace workability::jobs::detail

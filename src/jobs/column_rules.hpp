@@ -35,7 +35,4 @@ struct ColumnRule {
 /// One rule per column on * S + s, 2 S in all.
 [[nodiscard]] std::vector<ColumnRule> column_rules(const RuleTable& rules);
 
-/// Where the step's work sends row r of a column: its destination row, or -1 if the job completes.
-[[nodiscard]] int destination_row(const ColumnRule& column, int r);
-
 }  // namespace workability::jobs::detail

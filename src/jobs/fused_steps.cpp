@@ -254,20 +254,17 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   std::vector<MassColumn> mc = std::move(*planned);
 
   // 1. Slots: the after-work columns some column's work feeds; the others stay zero.
-  std::vector<int> slot_of(static_cast<std::size_t>(C), -1), column_of_slot;
+  std::vector<int> slot_of(static_cast<std::size_t>(C), -1);
+  std::size_t slots = 0;
   int max_shift = 0, min_shift = 0;
   for (MassColumn& col : mc) {
     const auto target = static_cast<std::size_t>(col.target);
-    if (slot_of[target] < 0) {
-      slot_of[target] = static_cast<int>(column_of_slot.size());
-      column_of_slot.push_back(col.target);
-    }
+    if (slot_of[target] < 0) slot_of[target] = static_cast<int>(slots++);
     col.target = slot_of[target];
     if (!col.shifted) continue;
     max_shift = std::max(max_shift, col.shift);
     min_shift = std::min(min_shift, col.shift);
   }
-  const std::size_t slots = column_of_slot.size();
   const int tile_rows = round_up(n, kTile);
   const int front = round_up(max_shift, 8);
   const auto stride = static_cast<std::ptrdiff_t>(round_up(front + tile_rows - min_shift + kTile, 8));

@@ -11,25 +11,13 @@
 #include "climate/io/climate_reader.hpp"
 #include "jobs/job_duration.hpp"
 #include "jobs/level_passages.hpp"
+#include "job_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
 using namespace workability::jobs;
 
 namespace {
-
-JobModel job_of(std::size_t states, std::size_t stop_k, std::size_t resume_k, double work_h, const std::string& penalty) {
-  JobModel job;
-  job.work_h = work_h;
-  for (std::size_t s = 0; s < states; ++s) {
-    job.stop_workable.push_back(s < stop_k);
-    job.resume_workable.push_back(s < resume_k);
-  }
-  const PenaltyRule rule = parse_penalty(penalty, "--penalty", "");
-  job.penalty = rule.kind;
-  job.penalty_h = rule.hours;
-  return job;
-}
 
 ExactOptions with(ExactAlgorithm algorithm) {
   ExactOptions o;
@@ -40,9 +28,7 @@ ExactOptions with(ExactAlgorithm algorithm) {
 // Over the grid points both resolve (each ends where less than the tail tolerance is left, so
 // one may stop a step or a few before the other).
 double worst_difference(const DurationDistribution& a, const DurationDistribution& b) {
-  double worst = 0.0;
-  for (std::size_t k = 0; k < std::min(a.pmf.size(), b.pmf.size()); ++k) worst = std::max(worst, std::abs(a.pmf[k] - b.pmf[k]));
-  return worst;
+  return test::worst_difference(a.pmf, b.pmf);
 }
 
 struct Chain {
@@ -66,7 +52,7 @@ TEST(LevelPassages, EqualTheTimeStepEngineOnEveryShippedChainPenaltyAndHysteresi
   for (const Chain& c : shipped_chains()) {
     const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
     for (const std::string penalty : {"none", "lost-work:12", "lost-work:24", "restart-delay:6"}) {
-      const JobModel job = job_of(c.process.state_count(), c.stop_k, c.resume_k, 4001.0, penalty);
+      const JobModel job = test::job_with_limits(c.process.state_count(), c.stop_k, c.resume_k, 4001.0, penalty);
       const auto outcome = detail::level_passage_distribution(job, c.process, start, with(ExactAlgorithm::level_passages));
       ASSERT_TRUE(outcome.distribution.has_value()) << c.name << " " << penalty << ": " << outcome.reason;
       const DurationDistribution& fast = *outcome.distribution;
@@ -94,7 +80,7 @@ TEST(LevelPassages, EqualTheTimeStepEngineOnEveryShippedChainPenaltyAndHysteresi
 TEST(LevelPassages, TheFloorBoundCoversTheErrorOfTooFewLevels) {
   const Chain c = shipped_chains().front();
   const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
-  const JobModel job = job_of(8, 3, 3, 2400.0, "lost-work:24");
+  const JobModel job = test::job_with_limits(8, 3, 3, 2400.0, "lost-work:24");
   const auto reference = exact_distribution(job, c.process, start, with(ExactAlgorithm::time_steps));
   for (const long levels : {24L, 48L, 96L, 192L}) {
     const auto outcome = detail::level_passage_distribution(job, c.process, start, with(ExactAlgorithm::level_passages), levels);
@@ -113,7 +99,7 @@ TEST(LevelPassages, TheFloorBoundCoversTheErrorOfTooFewLevels) {
 TEST(LevelPassages, ResultsDoNotDependOnTheThreadCount) {
   const Chain c = shipped_chains().front();
   const Eigen::VectorXd start = climate::stationary_distribution(c.process.matrices.front());
-  const JobModel job = job_of(8, 3, 3, 4000.0, "lost-work:24");
+  const JobModel job = test::job_with_limits(8, 3, 3, 4000.0, "lost-work:24");
   ExactOptions one = with(ExactAlgorithm::level_passages), two = one;
   two.threads = 2;
   const auto a = exact_distribution(job, c.process, start, one), b = exact_distribution(job, c.process, start, two);
@@ -126,7 +112,7 @@ TEST(LevelPassages, SayWhyTheyDoNotApplyAndAutomaticFallsBackToTimeSteps) {
   ASSERT_TRUE(nora3.monthly.has_value());
   const auto seasonal = climate::monthly_process(*nora3.monthly, 3, 15);
   const Eigen::VectorXd start = climate::stationary_distribution(seasonal.matrices.front());
-  const JobModel job = job_of(seasonal.state_count(), 4, 4, 2400.0, "lost-work:12");
+  const JobModel job = test::job_with_limits(seasonal.state_count(), 4, 4, 2400.0, "lost-work:12");
   const auto outcome = detail::level_passage_distribution(job, seasonal, start, with(ExactAlgorithm::level_passages));
   EXPECT_FALSE(outcome.distribution.has_value());
   EXPECT_NE(outcome.reason.find("seasonal"), std::string::npos) << outcome.reason;
@@ -136,7 +122,7 @@ TEST(LevelPassages, SayWhyTheyDoNotApplyAndAutomaticFallsBackToTimeSteps) {
   // A short job: the floor of lost work reaches most of it.
   const Chain c = shipped_chains().front();
   const Eigen::VectorXd calm = climate::stationary_distribution(c.process.matrices.front());
-  const JobModel short_job = job_of(8, 3, 3, 240.0, "lost-work:24");
+  const JobModel short_job = test::job_with_limits(8, 3, 3, 240.0, "lost-work:24");
   const auto short_outcome = detail::level_passage_distribution(short_job, c.process, calm, with(ExactAlgorithm::level_passages));
   EXPECT_FALSE(short_outcome.distribution.has_value());
   EXPECT_NE(short_outcome.reason.find("shorter than"), std::string::npos) << short_outcome.reason;
@@ -148,14 +134,7 @@ TEST(LevelPassages, SayWhyTheyDoNotApplyAndAutomaticFallsBackToTimeSteps) {
 // limits, penalties and job lengths: level passages, wherever they apply, give the reference's
 // distribution; where they do not, they say why instead of failing.
 TEST(LevelPassages, AgreeWithTheReferenceOnRandomChains) {
-  std::uint64_t state = 12345;
-  auto uniform = [&state]() {  // SplitMix64, so the cases are the same on every platform
-    state += 0x9E3779B97F4A7C15ULL;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
+  test::SplitMix uniform(12345);
   int applied = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const auto S = static_cast<Eigen::Index>(2 + static_cast<int>(uniform() * 5));
@@ -177,7 +156,7 @@ TEST(LevelPassages, AgreeWithTheReferenceOnRandomChains) {
     const auto resume_k = static_cast<std::size_t>(1 + static_cast<int>(uniform() * static_cast<double>(stop_k)));
     const char* penalties[] = {"none", "lost-work:3", "lost-work:8", "restart-delay:4"};
     const std::string penalty = penalties[trial % 4];
-    const JobModel job = job_of(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 200.0 + 20.0 * trial, penalty);
+    const JobModel job = test::job_with_limits(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 200.0 + 20.0 * trial, penalty);
     ExactOptions o = with(ExactAlgorithm::level_passages);
     o.max_steps = 10'000;
     const auto outcome = detail::level_passage_distribution(job, process, start, o);

@@ -16,25 +16,13 @@
 #include "jobs/job_duration.hpp"
 #include "jobs/job_rules.hpp"
 #include "jobs/time_steps.hpp"
+#include "job_fixtures.hpp"
 #include "test_support.hpp"
 
 using namespace workability;
 using namespace workability::jobs;
 
 namespace {
-
-JobModel job_of(std::size_t states, std::size_t stop_k, std::size_t resume_k, double work_h, const std::string& penalty) {
-  JobModel job;
-  job.work_h = work_h;
-  for (std::size_t s = 0; s < states; ++s) {
-    job.stop_workable.push_back(s < stop_k);
-    job.resume_workable.push_back(s < resume_k);
-  }
-  const PenaltyRule rule = parse_penalty(penalty, "--penalty", "");
-  job.penalty = rule.kind;
-  job.penalty_h = rule.hours;
-  return job;
-}
 
 struct Case {
   JobModel job;
@@ -60,19 +48,13 @@ detail::TimeStepsRun run(const Case& c, bool by_columns) {
   return detail::run_time_steps(rules, *c.process, std::move(mass), request);
 }
 
-double worst_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double worst = 0.0;
-  for (std::size_t k = 0; k < std::min(a.size(), b.size()); ++k) worst = std::max(worst, std::abs(a[k] - b[k]));
-  return worst;
-}
-
 // Both engines stop when less than the tail tolerance is unfinished; their sums round
 // differently, so one may stop a step after the other.
 void expect_same_run(const detail::TimeStepsRun& fast, const detail::TimeStepsRun& reference, const std::string& label) {
   EXPECT_LE(std::max(fast.finished.size(), reference.finished.size()) - std::min(fast.finished.size(), reference.finished.size()), 1u)
       << label;
-  EXPECT_LT(worst_difference(fast.finished, reference.finished), 1e-14) << label;
-  EXPECT_LT(worst_difference(fast.finished_by_state, reference.finished_by_state), 1e-14) << label;
+  EXPECT_LT(test::worst_difference(fast.finished, reference.finished), 1e-14) << label;
+  EXPECT_LT(test::worst_difference(fast.finished_by_state, reference.finished_by_state), 1e-14) << label;
   EXPECT_NEAR(fast.interruptions, reference.interruptions, 1e-12 * (1.0 + reference.interruptions)) << label;
   EXPECT_NEAR(fast.waiting_steps, reference.waiting_steps, 1e-12 * (1.0 + reference.waiting_steps)) << label;
   EXPECT_NEAR(fast.penalty_steps, reference.penalty_steps, 1e-12 * (1.0 + reference.penalty_steps)) << label;
@@ -106,7 +88,7 @@ TEST(OnePassSteps, EqualTheReferenceOnEveryShippedChainPenaltyAndHysteresis) {
         Case c;
         c.process = chain.process;
         c.start = climate::stationary_distribution(chain.process->matrices.front());
-        c.job = job_of(chain.process->state_count(), chain.stop_k, chain.resume_k, work_h, penalty);
+        c.job = test::job_with_limits(chain.process->state_count(), chain.stop_k, chain.resume_k, work_h, penalty);
         const std::string label = chain.name + " " + penalty + " " + std::to_string(work_h) + " h";
         const auto fast = run(c, false), reference = run(c, true);
         EXPECT_FALSE(reference.one_pass) << label;
@@ -126,7 +108,7 @@ TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
     Case c;
     c.process = &process;
     c.start = process.matrices.front().row(1).transpose();
-    c.job = job_of(8, 3, 3, 400.0, penalty);
+    c.job = test::job_with_limits(8, 3, 3, 400.0, penalty);
     c.first_progress = std::lround(300.0 / process.time_step_h);  // three quarters up
     c.by_state = true;
     const auto fast = run(c, false), reference = run(c, true);
@@ -135,7 +117,7 @@ TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
     expect_same_run(fast, reference, penalty);
   }
   // The per-row tally of interruptions the level passages' floor bound reads.
-  const detail::RuleTable rules = detail::compile_rules(job_of(8, 3, 3, 48.0, "lost-work:12"), process.time_step_h);
+  const detail::RuleTable rules = detail::compile_rules(test::job_with_limits(8, 3, 3, 48.0, "lost-work:12"), process.time_step_h);
   Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(rules.phases / 2, 16);
   mass(0, 0) = 1.0;
   detail::TimeStepsRequest tally;
@@ -146,7 +128,7 @@ TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
   EXPECT_TRUE(fast.one_pass);
   ASSERT_EQ(fast.interrupted_by_row.size(), reference.interrupted_by_row.size());
   EXPECT_GT(reference.interrupted_by_row[12], 1e-3);
-  EXPECT_LT(worst_difference(fast.interrupted_by_row, reference.interrupted_by_row), 1e-13);
+  EXPECT_LT(test::worst_difference(fast.interrupted_by_row, reference.interrupted_by_row), 1e-13);
   expect_same_run(fast, reference, "tally");
 }
 
@@ -158,7 +140,7 @@ TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
     Case c;
     c.process = &process;
     c.start = climate::stationary_distribution(process.matrices.front());
-    c.job = job_of(8, 3, 3, 240.0, "lost-work:24");
+    c.job = test::job_with_limits(8, 3, 3, 240.0, "lost-work:24");
     c.max_steps = limit;
     const auto fast = run(c, false), reference = run(c, true);
     EXPECT_TRUE(fast.one_pass);
@@ -172,14 +154,7 @@ TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
 // Random chains of 2..9 states (dense or sparse, some rows absorbing), seasonal or not, random
 // limits with and without hysteresis, penalties longer or shorter than the job.
 TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
-  std::uint64_t state = 2024;
-  auto uniform = [&state]() {  // SplitMix64, so the cases are the same on every platform
-    state += 0x9E3779B97F4A7C15ULL;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  };
+  test::SplitMix uniform(2024);
   auto random_matrix = [&](Eigen::Index S, double zeros, bool absorbing) {
     Eigen::MatrixXd P(S, S);
     for (Eigen::Index i = 0; i < S; ++i) {
@@ -208,7 +183,7 @@ TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
     Case c;
     c.process = &process;
     c.start = Eigen::VectorXd::Constant(S, 1.0 / static_cast<double>(S));
-    c.job = job_of(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 1.0 + std::floor(uniform() * 120.0), penalty);
+    c.job = test::job_with_limits(static_cast<std::size_t>(S), stop_k, std::min(resume_k, stop_k), 1.0 + std::floor(uniform() * 120.0), penalty);
     c.max_steps = 5'000;
     const std::string label = "trial " + std::to_string(trial) + " " + penalty + " " + std::to_string(c.job.work_h) + " h";
     const auto fast = run(c, false), reference = run(c, true);
@@ -234,7 +209,7 @@ TEST(OnePassSteps, EqualTheReferenceOnTheHourlyEra5Chain) {
   Case c;
   c.process = &process;
   c.start = climate::stationary_distribution(chain.transition);
-  c.job = job_of(process.state_count(), 15, 15, 240.0, "lost-work:24");
+  c.job = test::job_with_limits(process.state_count(), 15, 15, 240.0, "lost-work:24");
   const auto fast = run(c, false), reference = run(c, true);
   EXPECT_TRUE(fast.one_pass);
   EXPECT_GT(reference.finished.size(), 10'000u);
