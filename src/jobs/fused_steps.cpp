@@ -1,6 +1,7 @@
 #include "jobs/fused_steps.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -23,7 +24,7 @@ namespace {
 // for every row, plus the exceptions. Each term is one scaled, shifted column; a tile of rows of
 // the result is summed in registers over its terms and written once.
 
-constexpr int kTile = 32;  // rows summed in registers at a time (a multiple of 8; 32 measured fastest of 8 to 64)
+constexpr int kTile = 48;  // rows summed in registers at a time (a multiple of 8; 48 measured fastest of 16 to 64)
 
 // The two hot loops are compiled for three instruction sets (x86-64 with AVX-512, with AVX2 and
 // FMA, and the baseline) and the loader picks the best the processor has (GCC's function
@@ -39,50 +40,67 @@ struct Term {
   double value = 0.0;
 };
 
-// Every slot's rows [0, rows) (rows a multiple of kTile) as the sum over the slot's terms
-// terms[first[a], first[a + 1]) of value * base[offset + r]; rows from valid_rows on are stored as
-// zeros. partial[a * kTile + k] receives slot a's column sum in kTile parts. Slot by slot, each
-// term's column is read in order (a few streams the processor's prefetcher follows), a tile of
-// rows at a time summed in registers.
+// Eight doubles as one value (GCC's and Clang's vector extension): one AVX-512 register where the
+// clone has them, two AVX2 or four SSE2 registers otherwise. `Lanes` may sit at any 8-byte
+// boundary; it may alias the doubles of the buffers, as the compilers' own intrinsic types do.
+constexpr int kLanes = 8;
+typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
+
+// Every slot's first `blocks` blocks of 8 rows from row `lead` as the sum over the slot's terms
+// terms[first[a], first[a + 1]) of value * base[offset + r], in tiles of kTile rows and a last tile
+// of the blocks left; rows [0, lead) and rows from valid_rows on are stored as zeros (the rows past
+// the last block are left as they are: zero, as no step writes fewer rows than the one before).
+// partial[a * kLanes + k] receives slot a's column sum in kLanes parts. Slot by slot, each term's
+// column is read in order (a few streams the processor's prefetcher follows), a tile of rows at a
+// time summed in registers. (Lanes are read and written through casts, not passed to or returned
+// from functions, so that no clone's calling convention depends on the register width.)
 WORKABILITY_VECTOR_CLONES
-void sum_of_terms(const double* __restrict base, double* __restrict out, std::ptrdiff_t stride, int rows, int valid_rows,
-                  const Term* __restrict terms, const std::size_t* __restrict first, std::size_t slots,
+void sum_of_terms(const double* __restrict base, double* __restrict out, std::ptrdiff_t stride, int blocks, int valid_rows,
+                  const Term* __restrict terms, const std::size_t* __restrict first, const int* __restrict lead, std::size_t slots,
                   double* __restrict partial) {
+  constexpr int V = kTile / kLanes;
   for (std::size_t a = 0; a < slots; ++a) {
-    double* p = partial + a * kTile;
-    std::fill(p, p + kTile, 0.0);
+    Lanes& column_sum = *reinterpret_cast<Lanes*>(partial + a * kLanes);
+    column_sum = Lanes{};
     const std::size_t begin = first[a], end = first[a + 1];
-    for (int r0 = 0; r0 < rows; r0 += kTile) {
+    double* column = out + static_cast<std::ptrdiff_t>(a) * stride;
+    const int start = lead[a], stop = start + kLanes * blocks;
+    std::fill(column, column + start, 0.0);
+    for (int r0 = start; r0 < stop; r0 += kTile) {
+      const int tile_blocks = std::min(V, (stop - r0 + kLanes - 1) / kLanes);  // V but in the last tile
       // Two sets of accumulators, so that consecutive terms do not wait on each other's additions.
-      double x[kTile] = {}, y[kTile] = {};
+      Lanes x[V] = {}, y[V] = {};
       std::size_t e = begin;
       for (; e + 1 < end; e += 2) {
         const double* u = base + terms[e].offset + r0;
         const double* v = base + terms[e + 1].offset + r0;
         const double cu = terms[e].value, cv = terms[e + 1].value;
-        for (int k = 0; k < kTile; ++k) {
-          x[k] += cu * u[k];
-          y[k] += cv * v[k];
-        }
+        for (int k = 0; k < V; ++k)
+          if (k < tile_blocks) {
+            x[k] += cu * *reinterpret_cast<const Lanes*>(u + kLanes * k);
+            y[k] += cv * *reinterpret_cast<const Lanes*>(v + kLanes * k);
+          }
       }
       if (e < end) {
         const double* u = base + terms[e].offset + r0;
         const double cu = terms[e].value;
-        for (int k = 0; k < kTile; ++k) x[k] += cu * u[k];
+        for (int k = 0; k < V; ++k)
+          if (k < tile_blocks) x[k] += cu * *reinterpret_cast<const Lanes*>(u + kLanes * k);
       }
-      double* o = out + static_cast<std::ptrdiff_t>(a) * stride + r0;
-      const int valid = std::min(kTile, valid_rows - r0);
-      if (valid == kTile) {
-        for (int k = 0; k < kTile; ++k) {
-          o[k] = x[k] + y[k];
-          p[k] += o[k];
-        }
-      } else {
-        for (int k = 0; k < kTile; ++k) {
-          o[k] = k < valid ? x[k] + y[k] : 0.0;
-          p[k] += o[k];
-        }
+      for (int k = 0; k < V; ++k) x[k] += y[k];
+      const int valid = std::max(0, std::min(tile_blocks * kLanes, valid_rows - r0));
+      if (valid < tile_blocks * kLanes) {  // the last rows of the job: zeros past valid_rows
+        double cells[kTile];
+        for (int k = 0; k < V; ++k) *reinterpret_cast<Lanes*>(cells + kLanes * k) = x[k];
+        std::fill(cells + valid, cells + kTile, 0.0);
+        for (int k = 0; k < V; ++k) x[k] = *reinterpret_cast<const Lanes*>(cells + kLanes * k);
       }
+      double* o = column + r0;
+      for (int k = 0; k < V; ++k)
+        if (k < tile_blocks) {
+          *reinterpret_cast<Lanes*>(o + kLanes * k) = x[k];
+          column_sum += x[k];
+        }
     }
   }
 }
@@ -238,6 +256,36 @@ struct Buffer {
   }
 };
 
+// Each column's mass at the start of a step from the slots' totals after the last step's work,
+// and their sum. (This and the next are functions of their own so that their sums stay in
+// registers: inlined into the long step loop, GCC 12 kept them in memory.)
+[[gnu::noinline]] double masses_at_step_start(const std::vector<std::vector<Source>>& sources, const std::vector<double>& total,
+                                              std::vector<double>& column_mass) {
+  double remaining = 0.0;
+  for (std::size_t c = 0; c < sources.size(); ++c) {
+    double sum = 0.0;
+    for (const Source& s : sources[c]) sum += s.value * total[static_cast<std::size_t>(s.slot)];
+    column_mass[c] = sum;
+    remaining += sum;
+  }
+  return remaining;
+}
+
+// The step's waiting, interruptions and penalty on its shifted rows, from the columns' masses.
+[[gnu::noinline]] StepTally tally_of_step(const std::vector<MassColumn>& columns, const std::vector<double>& column_mass) {
+  double waiting = 0.0, interruptions = 0.0, penalty = 0.0;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    waiting += columns[c].waiting * column_mass[c];
+    interruptions += columns[c].interruption * column_mass[c];
+    penalty += columns[c].penalty * column_mass[c];
+  }
+  StepTally out;
+  out.waiting = waiting;
+  out.interruptions = interruptions;
+  out.penalty = penalty;
+  return out;
+}
+
 }  // namespace
 
 std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::vector<ColumnRule>& columns,
@@ -264,6 +312,17 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     if (!col.shifted) continue;
     max_shift = std::max(max_shift, col.shift);
     min_shift = std::min(min_shift, col.shift);
+  }
+  // A slot's tiles start `lead` rows up (0 to 7), the shift of most of the columns feeding it
+  // modulo 8: its terms' reads then fall on 64-byte boundaries, and only its stores do not. (A
+  // read across two cache lines costs two; a slot has several terms to one store.)
+  std::vector<int> lead(slots, 0);
+  {
+    std::vector<std::array<int, kLanes>> residues(slots, std::array<int, kLanes>{});
+    for (const MassColumn& col : mc)
+      if (col.shifted) ++residues[static_cast<std::size_t>(col.target)][static_cast<std::size_t>(((col.shift % kLanes) + kLanes) % kLanes)];
+    for (std::size_t a = 0; a < slots; ++a)
+      lead[a] = static_cast<int>(std::max_element(residues[a].begin(), residues[a].end()) - residues[a].begin());
   }
   const int tile_rows = round_up(n, kTile);
   const int front = round_up(max_shift, 8);
@@ -331,32 +390,18 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   }
 
   // 4. The steps.
-  std::vector<double> column_mass(static_cast<std::size_t>(C), 0.0), partial(slots * kTile, 0.0);
+  std::vector<double> column_mass(static_cast<std::size_t>(C), 0.0), partial(slots * kLanes, 0.0);
   for (std::size_t t = 1;; ++t) {
     const MatrixPlan& plan = plans[process.schedule[(process.offset + t - 1) % process.schedule.size()]];
     // The state at the start of step t, column by column, from the totals after step t - 1's work.
-    double remaining = 0.0;
-    for (int c = 0; c < C; ++c) {
-      double sum = 0.0;
-      for (const Source& s : plan.sources[static_cast<std::size_t>(c)]) sum += s.value * total[static_cast<std::size_t>(s.slot)];
-      column_mass[static_cast<std::size_t>(c)] = sum;
-      remaining += sum;
-    }
+    const double remaining = masses_at_step_start(plan.sources, total, column_mass);
     if (remaining < request.tail_tolerance || t == request.max_steps) {
       out.remaining = remaining;
       break;
     }
     if (t % 64 == 0) throw_if_interrupted();
-    StepTally step;
-    for (int c = 0; c < C; ++c) {
-      const MassColumn& col = mc[static_cast<std::size_t>(c)];
-      step.waiting += col.waiting * column_mass[static_cast<std::size_t>(c)];
-      step.interruptions += col.interruption * column_mass[static_cast<std::size_t>(c)];
-      step.penalty += col.penalty * column_mass[static_cast<std::size_t>(c)];
-    }
-    // Every shifted row at once; rows beyond those that can hold mass after this step are zeros.
+    StepTally step = tally_of_step(mc, column_mass);
     const int rows = rows_at(t);
-    const int computed = std::min(tile_rows, round_up(rows_at(t + 1), kTile));
     // The interrupted mass row by row, where asked for (the level passages' floor bound): the
     // interrupting columns draw on few sources (the workable states next to the limit).
     if (request.interrupted_by_row)
@@ -369,10 +414,12 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
           for (int p = 0; p < rows; ++p) tally[p * L] += s.value * x[p];
         }
       }
-    sum_of_terms(now.base, next.base, stride, computed, n, plan.terms.data(), plan.first.data(), slots, partial.data());
+    // Every shifted row at once, in blocks of 8 rows up to those that can hold mass after this step.
+    const int blocks = (rows_at(t + 1) + kLanes - 1) / kLanes;
+    sum_of_terms(now.base, next.base, stride, blocks, n, plan.terms.data(), plan.first.data(), lead.data(), slots, partial.data());
     for (std::size_t a = 0; a < slots; ++a) {
       double sum = 0.0;
-      for (int k = 0; k < kTile; ++k) sum += partial[a * kTile + static_cast<std::size_t>(k)];
+      for (std::size_t k = 0; k < kLanes; ++k) sum += partial[a * kLanes + k];
       total[a] = sum;
     }
     // The exceptions, a run of rows at a time (a run's rows all go to one place).
