@@ -134,6 +134,17 @@ struct ExceptionRun {
   int count = 0;
   int dst = -1;                       // the destination row in the target column; -1: the job completes
   std::vector<double> extra_penalty;  // per row, its step's penalty less the column's (empty: all zero)
+  std::size_t shape = 0;              // its (first, count, extra_penalty) among the runs' shapes
+};
+
+// What the exception runs of all columns read of a source column: the sum of rows
+// [first, first + count) and, with penalty weights, their weighted sum. Runs of one shape in
+// different columns (lost work's floor in every interrupting column, say) share one sum per
+// slot and step.
+struct RunShape {
+  int first = 0, count = 0;
+  std::vector<double> extra_penalty;
+  std::vector<char> read;  // per slot: some run of this shape reads it
 };
 
 // One column (on, d, j) of the state at the start of a step.
@@ -354,6 +365,19 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     }
   }
 
+  // The runs' shapes, and the slots each shape reads under any of the transition matrices.
+  std::vector<RunShape> shapes;
+  for (std::size_t c = 0; c < mc.size(); ++c)
+    for (ExceptionRun& e : mc[c].exceptions) {
+      std::size_t r = 0;
+      while (r < shapes.size() && !(shapes[r].first == e.first && shapes[r].count == e.count && shapes[r].extra_penalty == e.extra_penalty)) ++r;
+      if (r == shapes.size()) shapes.push_back(RunShape{e.first, e.count, e.extra_penalty, std::vector<char>(slots, 0)});
+      e.shape = r;
+      for (const MatrixPlan& plan : plans)
+        for (const Source& s : plan.sources[c]) shapes[r].read[static_cast<std::size_t>(s.slot)] = 1;
+    }
+  std::vector<double> run_sum(shapes.size() * slots, 0.0), run_weighted(shapes.size() * slots, 0.0);
+
   // 3. Step 0's work by the reference engine, from the given state.
   TimeStepsRun out;
   out.one_pass = true;
@@ -422,7 +446,19 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
       for (std::size_t k = 0; k < kLanes; ++k) sum += partial[a * kLanes + k];
       total[a] = sum;
     }
-    // The exceptions, a run of rows at a time (a run's rows all go to one place).
+    // The exceptions, a run of rows at a time (a run's rows all go to one place): each shape's
+    // sums over the rows of every slot it reads, then each run's as P(i, j) times those.
+    for (std::size_t r = 0; r < shapes.size(); ++r) {
+      const RunShape& shape = shapes[r];
+      if (shape.first >= rows) continue;
+      const int count = std::min(shape.count, rows - shape.first);
+      for (std::size_t a = 0; a < slots; ++a) {
+        if (!shape.read[a]) continue;
+        const double* x = now.base + static_cast<std::ptrdiff_t>(a) * stride + shape.first;
+        run_sum[r * slots + a] = column_total(x, count);
+        if (!shape.extra_penalty.empty()) run_weighted[r * slots + a] = weighted_total(x, shape.extra_penalty.data(), count);
+      }
+    }
     if (request.finished_by_state) out.finished_by_state.resize(out.finished_by_state.size() + static_cast<std::size_t>(S), 0.0);
     for (int c = 0; c < C; ++c) {
       const MassColumn& col = mc[static_cast<std::size_t>(c)];
@@ -430,12 +466,12 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
       if (column_mass[static_cast<std::size_t>(c)] == 0.0) continue;
       for (const ExceptionRun& e : col.exceptions) {
         if (e.first >= rows) break;
-        const int count = std::min(e.count, rows - e.first);
+        const double* sum = run_sum.data() + e.shape * slots;
+        const double* weighted = run_weighted.data() + e.shape * slots;
         double value = 0.0, extra = 0.0;
         for (const Source& s : sources) {
-          const double* x = now.base + s.slot * stride + e.first;
-          value += s.value * column_total(x, count);
-          if (!e.extra_penalty.empty()) extra += s.value * weighted_total(x, e.extra_penalty.data(), count);
+          value += s.value * sum[s.slot];
+          if (!e.extra_penalty.empty()) extra += s.value * weighted[s.slot];
         }
         if (value == 0.0) continue;
         step.penalty += extra;
