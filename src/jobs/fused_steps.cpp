@@ -24,7 +24,7 @@ namespace {
 // for every row, plus the exceptions. Each term is one scaled, shifted column; a tile of rows of
 // the result is summed in registers over its terms and written once.
 
-constexpr int kTile = 48;  // rows summed in registers at a time (a multiple of 8; 48 measured fastest of 16 to 64)
+constexpr int kTile = 48;  // rows summed in registers at a time (a multiple of 8; 48 measured fastest of 16 to 120)
 
 // The two hot loops are compiled for three instruction sets (x86-64 with AVX-512, with AVX2 and
 // FMA, and the baseline) and the loader picks the best the processor has (GCC's function
@@ -326,14 +326,24 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   }
   // A slot's tiles start `lead` rows up (0 to 7), the shift of most of the columns feeding it
   // modulo 8: its terms' reads then fall on 64-byte boundaries, and only its stores do not. (A
-  // read across two cache lines costs two; a slot has several terms to one store.)
+  // read across two cache lines costs two; a slot has several terms to one store.) Rows below
+  // the lead are stored as zeros, which holds only if no feeding column's shift is below the
+  // lead (those rows then read rows below 0): so the lead is at most the smallest such shift,
+  // in practice 1 for a slot fed by work alone and 0 otherwise.
   std::vector<int> lead(slots, 0);
   {
     std::vector<std::array<int, kLanes>> residues(slots, std::array<int, kLanes>{});
-    for (const MassColumn& col : mc)
-      if (col.shifted) ++residues[static_cast<std::size_t>(col.target)][static_cast<std::size_t>(((col.shift % kLanes) + kLanes) % kLanes)];
-    for (std::size_t a = 0; a < slots; ++a)
-      lead[a] = static_cast<int>(std::max_element(residues[a].begin(), residues[a].end()) - residues[a].begin());
+    std::vector<int> lowest_shift(slots, kLanes);
+    for (const MassColumn& col : mc) {
+      if (!col.shifted) continue;
+      const auto a = static_cast<std::size_t>(col.target);
+      ++residues[a][static_cast<std::size_t>(((col.shift % kLanes) + kLanes) % kLanes)];
+      lowest_shift[a] = std::min(lowest_shift[a], col.shift);
+    }
+    for (std::size_t a = 0; a < slots; ++a) {
+      const int highest = std::clamp(lowest_shift[a], 0, kLanes - 1);
+      lead[a] = static_cast<int>(std::max_element(residues[a].begin(), residues[a].begin() + highest + 1) - residues[a].begin());
+    }
   }
   const int tile_rows = round_up(n, kTile);
   const int front = round_up(max_shift, 8);

@@ -151,6 +151,29 @@ TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
   }
 }
 
+// A column's tiles start at the shift of the columns feeding it modulo 8 (so that their reads
+// fall on cache lines), which is right only where no feeding column's shift is below it: a slot
+// fed by lost work alone (shift -3, residue 5) must start at row 0. No validated job has such a
+// slot today (it takes a state where work may resume but not go on), so the rules are compiled
+// here without the check.
+TEST(OnePassSteps, EqualTheReferenceWhereASlotIsFedByLostWorkAlone) {
+  climate::SeaStateProcess process;
+  process.time_step_h = 1.0;
+  Eigen::MatrixXd P(2, 2);
+  P << 0.7, 0.3, 0.4, 0.6;
+  process.matrices.push_back(P);
+  for (const char* penalty : {"lost-work:3", "lost-work:7"}) {  // residues 5 and 1
+    Case c;
+    c.process = &process;
+    c.start = Eigen::VectorXd::Constant(2, 0.5);
+    c.job = test::job_with_limits(2, 1, 2, 12.0, penalty);
+    c.max_steps = 20'000;
+    const auto fast = run(c, false), reference = run(c, true);
+    EXPECT_TRUE(fast.one_pass) << penalty;
+    expect_same_run(fast, reference, penalty);
+  }
+}
+
 // Random chains of 2..9 states (dense or sparse, some rows absorbing), seasonal or not, random
 // limits with and without hysteresis, penalties longer or shorter than the job.
 TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
