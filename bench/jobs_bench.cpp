@@ -43,6 +43,20 @@ Case marin_case() {
   return k;
 }
 
+// The case's job from its start by the reference engine, column by column (the one-pass engine
+// replaces it where the rules allow; docs/method.md section 7, "One pass per step").
+void time_reference_engine(benchmark::State& state, const Case& k) {
+  using namespace workability::jobs;
+  const detail::RuleTable rules = detail::compile_rules(k.job, k.process.time_step_h);
+  detail::TimeStepsRequest request;
+  request.by_columns = true;
+  for (auto _ : state) {
+    Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(rules.phases / 2, 2 * rules.states);
+    mass.row(0).head(rules.states) = k.start.transpose();
+    benchmark::DoNotOptimize(detail::run_time_steps(rules, k.process, std::move(mass), request));
+  }
+}
+
 void ExactDistribution_Marin8_240h_LostWork24(benchmark::State& state) {
   const Case k = marin_case();
   for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k.job, k.process, k.start));
@@ -58,17 +72,9 @@ void ExactDistribution_Marin8_240h_RestartDelay24(benchmark::State& state) {
 BENCHMARK(ExactDistribution_Marin8_240h_RestartDelay24)->Unit(benchmark::kMillisecond);
 
 void ExactDistribution_Marin8_240h_RestartDelay24_ReferenceEngine(benchmark::State& state) {
-  using namespace workability::jobs;
   Case k = marin_case();
-  k.job.penalty = Penalty::restart_delay;
-  const detail::RuleTable rules = detail::compile_rules(k.job, k.process.time_step_h);
-  detail::TimeStepsRequest request;
-  request.by_columns = true;
-  for (auto _ : state) {
-    Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(rules.phases / 2, 2 * rules.states);
-    mass.row(0).head(rules.states) = k.start.transpose();
-    benchmark::DoNotOptimize(detail::run_time_steps(rules, k.process, std::move(mass), request));
-  }
+  k.job.penalty = workability::jobs::Penalty::restart_delay;
+  time_reference_engine(state, k);
 }
 BENCHMARK(ExactDistribution_Marin8_240h_RestartDelay24_ReferenceEngine)->Unit(benchmark::kMillisecond);
 
@@ -130,20 +136,12 @@ BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24)->Unit(benchmark::kMill
 // The same job by the reference engine, column by column, which the one-pass engine replaces
 // (docs/method.md section 7, "One pass per step").
 void ExactDistribution_Era5Hourly61_240h_LostWork24_ReferenceEngine(benchmark::State& state) {
-  using namespace workability::jobs;
   const Case* k = era5_case();
   if (!k) {
     state.SkipWithError("../shared/data/metocean is absent");
     return;
   }
-  const detail::RuleTable rules = detail::compile_rules(k->job, k->process.time_step_h);
-  detail::TimeStepsRequest request;
-  request.by_columns = true;
-  for (auto _ : state) {
-    Eigen::MatrixXd mass = Eigen::MatrixXd::Zero(rules.phases / 2, 2 * rules.states);
-    mass.row(0).head(rules.states) = k->start.transpose();
-    benchmark::DoNotOptimize(detail::run_time_steps(rules, k->process, std::move(mass), request));
-  }
+  time_reference_engine(state, *k);
 }
 BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24_ReferenceEngine)->Unit(benchmark::kMillisecond);
 
