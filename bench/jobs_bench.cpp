@@ -128,10 +128,13 @@ void ExactDistribution_Era5Hourly61_240h_LostWork24(benchmark::State& state) {
     state.SkipWithError("../shared/data/metocean is absent");
     return;
   }
-  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k->job, k->process, k->start));
+  workability::jobs::ExactOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(workability::jobs::exact_distribution(k->job, k->process, k->start, options));
   state.counters["states"] = static_cast<double>(k->process.state_count());
 }
-BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24)->Unit(benchmark::kMillisecond);
+// Argument: threads.
+BENCHMARK(ExactDistribution_Era5Hourly61_240h_LostWork24)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same job by the reference engine, column by column, which the one-pass engine replaces
 // (docs/method.md section 7, "One pass per step").

@@ -2,12 +2,22 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
+
 #include <map>
+#include <memory>
 #include <stdexcept>
+#include <thread>
+#include <utility>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <cpuid.h>
+#endif
 
 #include "core/interrupt.hpp"
+#include "core/parallel.hpp"
 
 namespace workability::jobs::detail {
 
@@ -28,8 +38,9 @@ constexpr int kTile = 48;  // rows summed in registers at a time (a multiple of 
 
 // The two hot loops are compiled for three instruction sets (x86-64 with AVX-512, with AVX2 and
 // FMA, and the baseline) and the loader picks the best the processor has (GCC's function
-// multiversioning); the sanitizer build and other compilers keep the baseline alone.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+// multiversioning); the sanitizer builds (address and thread: the loader runs the choice before
+// the sanitizer is set up) and other compilers keep the baseline alone.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define WORKABILITY_VECTOR_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define WORKABILITY_VECTOR_CLONES
@@ -46,26 +57,26 @@ struct Term {
 constexpr int kLanes = 8;
 typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
 
-// Every slot's first `blocks` blocks of 8 rows from row `lead` as the sum over the slot's terms
-// terms[first[a], first[a + 1]) of value * base[offset + r], in tiles of kTile rows and a last tile
-// of the blocks left; rows [0, lead) and rows from valid_rows on are stored as zeros (the rows past
+// Every slot's (of [slot_begin, slot_end)) blocks [block_begin, block_end) of 8 rows from row `lead` as the sum over the slot's
+// terms terms[first[a], first[a + 1]) of value * base[offset + r], in tiles of kTile rows and a last
+// tile of the blocks left; rows [0, lead) (from block 0) and rows from valid_rows on are stored as
+// zeros (the rows past
 // the last block are left as they are: zero, as no step writes fewer rows than the one before).
-// partial[a * kLanes + k] receives slot a's column sum in kLanes parts. Slot by slot, each term's
+// total[a] receives the sum of slot a's blocks (in kLanes parts, added in turn). Slot by slot, each term's
 // column is read in order (a few streams the processor's prefetcher follows), a tile of rows at a
 // time summed in registers. (Lanes are read and written through casts, not passed to or returned
 // from functions, so that no clone's calling convention depends on the register width.)
 WORKABILITY_VECTOR_CLONES
 void sum_of_terms(const double* __restrict base, double* __restrict out, std::ptrdiff_t stride, int blocks, int valid_rows,
                   const Term* __restrict terms, const std::size_t* __restrict first, const int* __restrict lead, std::size_t slots,
-                  double* __restrict partial) {
+                  bool zero_lead, double* __restrict total) {
   constexpr int V = kTile / kLanes;
   for (std::size_t a = 0; a < slots; ++a) {
-    Lanes& column_sum = *reinterpret_cast<Lanes*>(partial + a * kLanes);
-    column_sum = Lanes{};
+    Lanes column_sum = {};
     const std::size_t begin = first[a], end = first[a + 1];
     double* column = out + static_cast<std::ptrdiff_t>(a) * stride;
     const int start = lead[a], stop = start + kLanes * blocks;
-    std::fill(column, column + start, 0.0);
+    if (zero_lead) std::fill(column, column + start, 0.0);
     for (int r0 = start; r0 < stop; r0 += kTile) {
       const int tile_blocks = std::min(V, (stop - r0 + kLanes - 1) / kLanes);  // V but in the last tile
       // Two sets of accumulators, so that consecutive terms do not wait on each other's additions.
@@ -102,7 +113,22 @@ void sum_of_terms(const double* __restrict base, double* __restrict out, std::pt
           column_sum += x[k];
         }
     }
+    double sum = 0.0;
+    for (int k = 0; k < kLanes; ++k) sum += column_sum[k];
+    total[a] = sum;
   }
+}
+
+// The same for slots [slot_begin, slot_end) and blocks [block_begin, block_end): the rows from
+// 8 block_begin on are those of a job that starts there.
+void sum_of_terms(const double* base, double* out, std::ptrdiff_t stride, int block_begin, int block_end, int valid_rows,
+                  const Term* terms, const std::size_t* first, const int* lead, std::size_t slot_begin, std::size_t slot_end,
+                  double* total) {
+  if (slot_end <= slot_begin) return;
+  const std::ptrdiff_t rows_in = kLanes * block_begin;
+  sum_of_terms(base + rows_in, out + rows_in + static_cast<std::ptrdiff_t>(slot_begin) * stride, stride, block_end - block_begin,
+               valid_rows - static_cast<int>(rows_in), terms, first + slot_begin, lead + slot_begin, slot_end - slot_begin,
+               block_begin == 0, total + slot_begin);
 }
 
 // The sum of x[0, rows) in eight partial sums, so that the additions do not form one chain.
@@ -265,6 +291,10 @@ struct Buffer {
     const std::uintptr_t skip = (64 - address % 64) % 64 / sizeof(double);
     base = cells.data() + skip + front;
   }
+  Buffer(const Buffer&) = delete;  // `base` points into the buffer's own cells
+  Buffer& operator=(const Buffer&) = delete;
+  Buffer(Buffer&&) = default;
+  Buffer& operator=(Buffer&&) = default;
 };
 
 // Each column's mass at the start of a step from the slots' totals after the last step's work,
@@ -297,6 +327,300 @@ struct Buffer {
   return out;
 }
 
+
+// docs/method.md section 7, "Two parts of the rows". Where a step is large, every slot's rows are
+// summed in two parts, the lower rows [0, b_a) and the upper [b_a, n) with b_a = lead_a + 8 K; on
+// two threads each part has buffers of its own. A part reads a few cells of the other's rows (the
+// row below, for a step of work; lost work's rows above), which the other sends it every step
+// through a few cache lines of their own, so that no line of the buffers is read by the other
+// core. The parts, and so every sum, depend on the job alone: the result is the same on one
+// thread as on two.
+constexpr int kMinRowsToSplit = 128;          // a job of fewer rows stays in one part
+constexpr double kMinCellsToSplit = 40000.0;  // so does a step of fewer terms x rows (some 1.5 us of work, a few hand-overs)
+constexpr double kLowerShare = 0.5;           // the lower part's share of the rows (which also keeps the books; 0.46 to 0.54 measured alike)
+
+// Cells [offset, offset + count) from row 0 of slot 0 of a part's buffer.
+struct HaloRows {
+  std::ptrdiff_t offset = 0;
+  int count = 0;
+};
+
+// Seven cells one part sends the other and the step they are of, in a cache line of their own:
+// the writer stores the cells, then the step (release); the reader waits for the step (acquire),
+// then reads the cells. A line written by one core and read by the other costs a round trip
+// between them, the price of the exchange; the line carries both the news and the cells, so that
+// it is paid once.
+constexpr std::size_t kCellsPerLine = 7;
+struct alignas(64) StampedLine {
+  double cells[kCellsPerLine] = {};
+  std::atomic<std::size_t> step{0};
+};
+
+// One part's sums of one step.
+struct alignas(64) PartSums {
+  std::vector<double> total;              // per slot: its rows in this part after the step's work
+  double finished = 0.0;                  // completed by the exception runs this part holds
+  double penalty = 0.0;                   // the runs' extra penalty (one part's: from the step's tally on)
+  std::vector<double> finished_by_state;  // `finished` by sea state, where asked for
+};
+
+struct alignas(64) Part {
+  int block_begin = 0, block_end = 0;  // the blocks of 8 rows from each slot's lead that it sums
+  Buffer* buffers[2] = {};             // the rows after step t's work are in buffers[t % 2]; on one thread the parts share them
+  std::vector<std::pair<std::size_t, std::size_t>> runs;  // (column, exception run) whose rows it holds, by column
+  std::vector<std::size_t> shapes;     // those runs' shapes
+  // On two threads: the cells it reads of the other part, in the order the other sends them, and
+  // the cells it sends. The slots are ordered so that [0, read_first) hold all it sends: it sums
+  // those first and sends them, or, where an exception run writes one of them, after the runs.
+  std::vector<HaloRows> halo, sent_rows;
+  std::size_t read_first = 0;
+  bool send_after_runs = false;
+  std::size_t lines = 0;                     // exchange lines a step, at least one (the other part waits on it)
+  std::unique_ptr<StampedLine[]> exchange;  // step t's lines from t % 2 * lines
+  std::vector<double> run_sum, run_weighted;
+  // The step's sums as they are made, then copied to sums[t % 3] in one burst: on two threads the
+  // books read the upper part's a step behind, while it may be summing the step after next.
+  PartSums making;
+  PartSums sums[3];
+};
+
+// What every part reads and no part writes.
+struct StepContext {
+  const std::vector<MassColumn>& columns;
+  const std::vector<RunShape>& shapes;
+  const std::vector<int>& lead;
+  std::size_t slots = 0;
+  std::ptrdiff_t stride = 0;
+  int n = 0;
+  bool by_state = false;
+};
+
+// Spins until `signal` reaches `step`; false if `stop` is set first. (The other part's share of a
+// step takes microseconds: a spin is cheaper than any wait the system offers. Spinning long, it
+// yields the core, where more threads than cores run, and watches for an interruption.)
+bool wait_for(const std::atomic<std::size_t>& signal, std::size_t step, const std::atomic<bool>& stop) {
+  for (long spin = 0; signal.load(std::memory_order_acquire) < step; ++spin) {
+    if (stop.load(std::memory_order_acquire)) return false;
+    if (spin > 4096) {
+      throw_if_interrupted();
+      std::this_thread::yield();
+    } else {
+#if defined(__x86_64__)
+      __builtin_ia32_pause();
+#endif
+    }
+  }
+  return true;
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+bool has_prefetchw() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & (1u << 8)) != 0;
+}
+#endif
+
+// Asks for the cache line of `p` to write, without waiting for it (PREFETCHW, where the processor
+// has it). A store to a line the other core has read waits a round trip for it, and the stores
+// after it wait in turn; claimed ahead, the line is there when the store comes.
+void claim_line(const void* p) {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  static const bool available = has_prefetchw();
+  if (available) __asm__ volatile("prefetchw (%0)" : : "r"(p));
+#else
+  (void)p;
+#endif
+}
+
+// Sends the cells the other part reads of the rows after step t's work.
+void send_halo(Part& part, std::size_t t) {
+  const double* rows = part.buffers[t % 2]->base;
+  StampedLine* line = &part.exchange[(t % 2) * part.lines];
+  std::size_t cell = 0;
+  for (const HaloRows& h : part.sent_rows)
+    for (int r = 0; r < h.count; ++r, ++cell) line[cell / kCellsPerLine].cells[cell % kCellsPerLine] = rows[h.offset + r];
+  for (std::size_t l = 0; l < part.lines; ++l) line[l].step.store(t, std::memory_order_release);
+}
+
+// Waits for the cells `to` reads of `from` after step t's work; false if `stop` is set first.
+bool await_halo(const Part& from, std::size_t t, const std::atomic<bool>& stop) {
+  const StampedLine* line = &from.exchange[(t % 2) * from.lines];
+  if (!wait_for(line[0].step, t, stop)) return false;
+  for (std::size_t l = 1; l < from.lines; ++l) __builtin_prefetch(&line[l]);
+  for (std::size_t l = 1; l < from.lines; ++l)
+    if (!wait_for(line[l].step, t, stop)) return false;
+  return true;
+}
+
+// Copies them, once there, into `to`'s rows after step t's work.
+void copy_halo(Part& to, const Part& from, std::size_t t) {
+  const StampedLine* line = &from.exchange[(t % 2) * from.lines];
+  double* rows = to.buffers[t % 2]->base;
+  std::size_t cell = 0;
+  for (const HaloRows& h : to.halo)
+    for (int r = 0; r < h.count; ++r, ++cell) rows[h.offset + r] = line[cell / kCellsPerLine].cells[cell % kCellsPerLine];
+}
+
+// The part's share of step t's work under `plan`: its blocks of every slot (up to `blocks` from
+// each lead) from the rows after step t - 1's work into buffers[t % 2] (with `send`, the slots the
+// other part reads first, and sends them); then the exception runs whose rows it holds, a run of
+// rows at a time (a run's rows all go to one place): each shape's sums over the rows of every slot
+// it reads, then each run's as P(i, j) times those. `penalty` is where its penalty sum starts.
+void work_of_part(const StepContext& k, const MatrixPlan& plan, Part& part, std::size_t t, int blocks, int rows, double penalty,
+                  bool send) {
+  const Buffer& now = *part.buffers[(t - 1) % 2];
+  Buffer& next = *part.buffers[t % 2];
+  PartSums& sums = send ? part.making : part.sums[t % 3];
+  const int end = std::min(blocks, part.block_end);
+  auto sum_slots = [&](std::size_t from, std::size_t to) {
+    sum_of_terms(now.base, next.base, k.stride, part.block_begin, end, k.n, plan.terms.data(), plan.first.data(), k.lead.data(), from,
+                 to, sums.total.data());
+  };
+  const std::size_t first_slots = send ? part.read_first : 0;
+  sum_slots(0, first_slots);
+  if (send && !part.send_after_runs) send_halo(part, t);
+  sum_slots(first_slots, k.slots);
+  for (const std::size_t r : part.shapes) {
+    const RunShape& shape = k.shapes[r];
+    if (shape.first >= rows) continue;
+    const int count = std::min(shape.count, rows - shape.first);
+    for (std::size_t a = 0; a < k.slots; ++a) {
+      if (!shape.read[a]) continue;
+      const double* x = now.base + static_cast<std::ptrdiff_t>(a) * k.stride + shape.first;
+      part.run_sum[r * k.slots + a] = column_total(x, count);
+      if (!shape.extra_penalty.empty()) part.run_weighted[r * k.slots + a] = weighted_total(x, shape.extra_penalty.data(), count);
+    }
+  }
+  double finished = 0.0;
+  std::fill(sums.finished_by_state.begin(), sums.finished_by_state.end(), 0.0);
+  for (const auto& [c, j] : part.runs) {
+    const MassColumn& col = k.columns[c];
+    const ExceptionRun& e = col.exceptions[j];
+    if (e.first >= rows) continue;
+    const double* sum = part.run_sum.data() + e.shape * k.slots;
+    const double* weighted = part.run_weighted.data() + e.shape * k.slots;
+    double value = 0.0, extra = 0.0;
+    for (const Source& s : plan.sources[c]) {
+      value += s.value * sum[s.slot];
+      if (!e.extra_penalty.empty()) extra += s.value * weighted[s.slot];
+    }
+    if (value == 0.0) continue;
+    penalty += extra;
+    if (e.dst >= 0) {
+      next.base[col.target * k.stride + e.dst] += value;
+      sums.total[static_cast<std::size_t>(col.target)] += value;
+    } else {
+      finished += value;
+      if (k.by_state) sums.finished_by_state[static_cast<std::size_t>(col.state)] += value;
+    }
+  }
+  sums.finished = finished;
+  sums.penalty = penalty;
+  if (!send) return;
+  if (part.send_after_runs) send_halo(part, t);
+  PartSums& out = part.sums[t % 3];
+  std::copy(sums.total.begin(), sums.total.end(), out.total.begin());
+  std::copy(sums.finished_by_state.begin(), sums.finished_by_state.end(), out.finished_by_state.begin());
+  out.finished = finished;
+  out.penalty = penalty;
+}
+
+Part part_of_blocks(const StepContext& k, int S, int block_begin, int block_end) {
+  Part p;
+  p.block_begin = block_begin;
+  p.block_end = block_end;
+  p.run_sum.assign(k.shapes.size() * k.slots, 0.0);
+  p.run_weighted.assign(k.shapes.size() * k.slots, 0.0);
+  for (PartSums* s : {&p.sums[0], &p.sums[1], &p.sums[2], &p.making}) {
+    s->total.assign(k.slots, 0.0);
+    if (k.by_state) s->finished_by_state.assign(static_cast<std::size_t>(S), 0.0);
+  }
+  return p;
+}
+
+// The parts of the rows: two where a step is large enough (or `always`) and every exception run
+// lies, its rows and its destination, within one of them; else (or with `split` false) one part.
+std::vector<Part> parts_of_rows(const StepContext& k, const std::vector<MatrixPlan>& plans, int S, bool split, bool always) {
+  const int all_blocks = (k.n + kLanes - 1) / kLanes + 1;  // more than any step needs
+  auto one_part = [&] {
+    std::vector<Part> parts;
+    parts.push_back(part_of_blocks(k, S, 0, all_blocks));
+    for (std::size_t c = 0; c < k.columns.size(); ++c)
+      for (std::size_t j = 0; j < k.columns[c].exceptions.size(); ++j) parts[0].runs.emplace_back(c, j);
+    for (std::size_t r = 0; r < k.shapes.size(); ++r) parts[0].shapes.push_back(r);
+    return parts;
+  };
+  double cells = 0.0;
+  for (const MatrixPlan& plan : plans) cells = std::max(cells, static_cast<double>(plan.terms.size()) * k.n);
+  if (!split || (!always && (k.n < kMinRowsToSplit || cells < kMinCellsToSplit))) return one_part();
+
+  const int K = static_cast<int>(kLowerShare * k.n / kLanes);  // blocks in the lower part
+  if (K < 1) return one_part();
+  const int low = kLanes * K;  // every b_a lies in [low, low + 8)
+  auto b = [&](int slot) { return k.lead[static_cast<std::size_t>(slot)] + low; };
+  std::vector<int> part_of_shape(k.shapes.size());
+  for (std::size_t r = 0; r < k.shapes.size(); ++r) {
+    const RunShape& shape = k.shapes[r];
+    if (shape.first + shape.count <= low)
+      part_of_shape[r] = 0;
+    else if (shape.first >= low + kLanes)
+      part_of_shape[r] = 1;
+    else
+      return one_part();
+  }
+  std::vector<Part> parts;
+  parts.push_back(part_of_blocks(k, S, 0, K));
+  parts.push_back(part_of_blocks(k, S, K, all_blocks));
+  for (std::size_t c = 0; c < k.columns.size(); ++c) {
+    const MassColumn& col = k.columns[c];
+    for (std::size_t j = 0; j < col.exceptions.size(); ++j) {
+      const ExceptionRun& e = col.exceptions[j];
+      const int q = part_of_shape[e.shape];
+      if (e.dst >= 0 && (e.dst < b(col.target)) != (q == 0)) return one_part();
+      parts[static_cast<std::size_t>(q)].runs.emplace_back(c, j);
+    }
+  }
+  for (std::size_t r = 0; r < k.shapes.size(); ++r) parts[static_cast<std::size_t>(part_of_shape[r])].shapes.push_back(r);
+  // The rows each part's terms read of the other's: the lower part's slot a reads rows up to
+  // b_a - shift of its sources, the upper's from b_a - shift.
+  std::vector<int> lower_reads_to(k.slots, 0), upper_reads_from(k.slots, k.n);
+  for (std::size_t c = 0; c < k.columns.size(); ++c) {
+    const MassColumn& col = k.columns[c];
+    if (!col.shifted) continue;
+    for (const MatrixPlan& plan : plans)
+      for (const Source& s : plan.sources[c]) {
+        const auto i = static_cast<std::size_t>(s.slot);
+        lower_reads_to[i] = std::max(lower_reads_to[i], std::min(k.n, b(col.target) - col.shift));
+        upper_reads_from[i] = std::min(upper_reads_from[i], std::max(0, b(col.target) - col.shift));
+      }
+  }
+  for (std::size_t a = 0; a < k.slots; ++a) {
+    const int split_row = b(static_cast<int>(a));
+    const std::ptrdiff_t column = static_cast<std::ptrdiff_t>(a) * k.stride;
+    if (lower_reads_to[a] > split_row) parts[0].halo.push_back(HaloRows{column + split_row, lower_reads_to[a] - split_row});
+    if (upper_reads_from[a] < split_row) parts[1].halo.push_back(HaloRows{column + upper_reads_from[a], split_row - upper_reads_from[a]});
+  }
+  for (std::size_t q = 0; q < 2; ++q) {
+    Part& part = parts[q];
+    part.sent_rows = parts[1 - q].halo;
+    std::size_t sent = 0;
+    for (const HaloRows& h : part.sent_rows) {
+      sent += static_cast<std::size_t>(h.count);
+      part.read_first = std::max(part.read_first, static_cast<std::size_t>(h.offset / k.stride) + 1);
+    }
+    part.lines = std::max<std::size_t>(1, (sent + kCellsPerLine - 1) / kCellsPerLine);
+    part.exchange = std::make_unique<StampedLine[]>(2 * part.lines);
+    for (const auto& [c, j] : part.runs) {  // a run that writes a cell it sends
+      const MassColumn& col = k.columns[c];
+      if (col.exceptions[j].dst < 0) continue;
+      const std::ptrdiff_t cell = col.target * k.stride + col.exceptions[j].dst;
+      for (const HaloRows& h : part.sent_rows)
+        if (cell >= h.offset && cell < h.offset + h.count) part.send_after_runs = true;
+    }
+  }
+  return parts;
+}
+
 }  // namespace
 
 std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::vector<ColumnRule>& columns,
@@ -323,6 +647,30 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     if (!col.shifted) continue;
     max_shift = std::max(max_shift, col.shift);
     min_shift = std::min(min_shift, col.shift);
+  }
+  // Slots read by a shift down (lost work) first, then those read by a shift up (work), then the
+  // rest: a part of the rows ("Two parts of the rows") then sums first the slots whose rows the
+  // other part reads. (No sum's order depends on the slots' order.)
+  {
+    std::vector<int> rank(slots, 2);
+    for (const MassColumn& col : mc) {
+      if (!col.shifted || col.shift == 0) continue;
+      for (const Eigen::MatrixXd& P : process.matrices)
+        for (int i = 0; i < S; ++i) {
+          const int slot = slot_of[static_cast<std::size_t>(column_index(col.on, col.delay, i, L, S))];
+          if (slot < 0 || P(i, col.state) == 0.0) continue;
+          int& r = rank[static_cast<std::size_t>(slot)];
+          r = std::min(r, col.shift < 0 ? 0 : 1);
+        }
+    }
+    std::vector<int> order(slots);
+    for (std::size_t a = 0; a < slots; ++a) order[a] = static_cast<int>(a);
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return rank[static_cast<std::size_t>(x)] < rank[static_cast<std::size_t>(y)]; });
+    std::vector<int> renumbered(slots);
+    for (std::size_t a = 0; a < slots; ++a) renumbered[static_cast<std::size_t>(order[a])] = static_cast<int>(a);
+    for (int& slot : slot_of)
+      if (slot >= 0) slot = renumbered[static_cast<std::size_t>(slot)];
+    for (MassColumn& col : mc) col.target = renumbered[static_cast<std::size_t>(col.target)];
   }
   // A slot's tiles start `lead` rows up (0 to 7), the shift of most of the columns feeding it
   // modulo 8: its terms' reads then fall on 64-byte boundaries, and only its stores do not. (A
@@ -386,7 +734,6 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
       for (const MatrixPlan& plan : plans)
         for (const Source& s : plan.sources[c]) shapes[r].read[static_cast<std::size_t>(s.slot)] = 1;
     }
-  std::vector<double> run_sum(shapes.size() * slots, 0.0), run_weighted(shapes.size() * slots, 0.0);
 
   // 3. Step 0's work by the reference engine, from the given state.
   TimeStepsRun out;
@@ -397,7 +744,17 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   auto rows_at = [&](std::size_t t) {  // progress rows that can hold mass at the start of step t
     return static_cast<int>(std::min<long>(n, reach + static_cast<long>(t) + 1));
   };
-  Buffer now(slots, stride, front), next(slots, stride, front);
+  const StepContext k{mc, shapes, lead, slots, stride, n, request.finished_by_state};
+  std::vector<Part> parts = parts_of_rows(k, plans, S, !request.interrupted_by_row, request.always_two_parts);
+  const bool two_threads = parts.size() == 2 && thread_count(request.threads, 2) == 2;
+  out.row_parts = static_cast<int>(parts.size());
+  std::vector<Buffer> buffers;  // two per part on two threads; one pair on one
+  buffers.reserve(4);
+  for (std::size_t q = 0; q < parts.size(); ++q)
+    for (std::size_t b = 0; b < 2; ++b) {
+      if (q == 0 || two_threads) buffers.emplace_back(slots, stride, front);
+      parts[q].buffers[b] = &buffers[(two_threads ? 2 * q : 0) + b];
+    }
   std::vector<double> total(slots, 0.0);
   {
     Eigen::MatrixXd after = Eigen::MatrixXd::Zero(R, 2 * S);
@@ -417,89 +774,133 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
               if (column(p * L + d) != 0.0) throw std::logic_error("one-pass steps: mass outside the slots");
             continue;
           }
-          double* x = now.base + slot * stride;
+          double* x = parts[0].buffers[0]->base + slot * stride;
           for (int p = 0; p < n; ++p) x[p] = column(p * L + d);
           total[static_cast<std::size_t>(slot)] = column_total(x, n);
+          if (two_threads) std::copy_n(x, n, parts[1].buffers[0]->base + slot * stride);
         }
   }
 
   // 4. The steps.
-  std::vector<double> column_mass(static_cast<std::size_t>(C), 0.0), partial(slots * kLanes, 0.0);
-  for (std::size_t t = 1;; ++t) {
-    const MatrixPlan& plan = plans[process.schedule[(process.offset + t - 1) % process.schedule.size()]];
-    // The state at the start of step t, column by column, from the totals after step t - 1's work.
+  std::vector<double> column_mass(static_cast<std::size_t>(C), 0.0);
+  auto plan_of = [&](std::size_t t) -> const MatrixPlan& {
+    return plans[process.schedule[(process.offset + t - 1) % process.schedule.size()]];
+  };
+  // Blocks of 8 rows up to those that can hold mass after step t.
+  auto blocks_of = [&](std::size_t t) { return (rows_at(t + 1) + kLanes - 1) / kLanes; };
+  // The state at the start of step t, column by column, from the totals after step t - 1's work,
+  // and the step's tally; false where the run ends there.
+  auto open_step = [&](std::size_t t, StepTally& step) {
+    const MatrixPlan& plan = plan_of(t);
     const double remaining = masses_at_step_start(plan.sources, total, column_mass);
     if (remaining < request.tail_tolerance || t == request.max_steps) {
       out.remaining = remaining;
-      break;
+      return false;
     }
     if (t % 64 == 0) throw_if_interrupted();
-    StepTally step = tally_of_step(mc, column_mass);
-    const int rows = rows_at(t);
-    // The interrupted mass row by row, where asked for (the level passages' floor bound): the
-    // interrupting columns draw on few sources (the workable states next to the limit).
-    if (request.interrupted_by_row)
+    step = tally_of_step(mc, column_mass);
+    // The interrupted mass row by row, where asked for (the level passages' floor bound; one
+    // part): the interrupting columns draw on few sources (the workable states next to the limit).
+    if (request.interrupted_by_row) {
+      const int rows = rows_at(t);
+      const double* now = parts[0].buffers[(t - 1) % 2]->base;
       for (int c = 0; c < C; ++c) {
         const MassColumn& col = mc[static_cast<std::size_t>(c)];
         if (col.interruption == 0.0 || column_mass[static_cast<std::size_t>(c)] == 0.0) continue;
         double* tally = out.interrupted_by_row.data() + col.delay;  // reference row p L + d
         for (const Source& s : plan.sources[static_cast<std::size_t>(c)]) {
-          const double* x = now.base + s.slot * stride;
+          const double* x = now + s.slot * stride;
           for (int p = 0; p < rows; ++p) tally[p * L] += s.value * x[p];
         }
       }
-    // Every shifted row at once, in blocks of 8 rows up to those that can hold mass after this step.
-    const int blocks = (rows_at(t + 1) + kLanes - 1) / kLanes;
-    sum_of_terms(now.base, next.base, stride, blocks, n, plan.terms.data(), plan.first.data(), lead.data(), slots, partial.data());
-    for (std::size_t a = 0; a < slots; ++a) {
-      double sum = 0.0;
-      for (std::size_t k = 0; k < kLanes; ++k) sum += partial[a * kLanes + k];
-      total[a] = sum;
     }
-    // The exceptions, a run of rows at a time (a run's rows all go to one place): each shape's
-    // sums over the rows of every slot it reads, then each run's as P(i, j) times those.
-    for (std::size_t r = 0; r < shapes.size(); ++r) {
-      const RunShape& shape = shapes[r];
-      if (shape.first >= rows) continue;
-      const int count = std::min(shape.count, rows - shape.first);
-      for (std::size_t a = 0; a < slots; ++a) {
-        if (!shape.read[a]) continue;
-        const double* x = now.base + static_cast<std::ptrdiff_t>(a) * stride + shape.first;
-        run_sum[r * slots + a] = column_total(x, count);
-        if (!shape.extra_penalty.empty()) run_weighted[r * slots + a] = weighted_total(x, shape.extra_penalty.data(), count);
-      }
+    return true;
+  };
+  // The parts' sums of step t into the slots' totals and the run's tallies.
+  auto close_step = [&](std::size_t t, StepTally step) {
+    const PartSums& lower = parts[0].sums[t % 3];
+    step.finished = lower.finished;
+    if (parts.size() == 1) {
+      step.penalty = lower.penalty;
+      std::copy(lower.total.begin(), lower.total.end(), total.begin());
+    } else {
+      const PartSums& upper = parts[1].sums[t % 3];
+      for (std::size_t a = 0; a < slots; ++a) total[a] = lower.total[a] + upper.total[a];
+      step.finished += upper.finished;
+      step.penalty = (step.penalty + lower.penalty) + upper.penalty;
     }
-    if (request.finished_by_state) out.finished_by_state.resize(out.finished_by_state.size() + static_cast<std::size_t>(S), 0.0);
-    for (int c = 0; c < C; ++c) {
-      const MassColumn& col = mc[static_cast<std::size_t>(c)];
-      const auto& sources = plan.sources[static_cast<std::size_t>(c)];
-      if (column_mass[static_cast<std::size_t>(c)] == 0.0) continue;
-      for (const ExceptionRun& e : col.exceptions) {
-        if (e.first >= rows) break;
-        const double* sum = run_sum.data() + e.shape * slots;
-        const double* weighted = run_weighted.data() + e.shape * slots;
-        double value = 0.0, extra = 0.0;
-        for (const Source& s : sources) {
-          value += s.value * sum[s.slot];
-          if (!e.extra_penalty.empty()) extra += s.value * weighted[s.slot];
-        }
-        if (value == 0.0) continue;
-        step.penalty += extra;
-        if (e.dst >= 0) {
-          next.base[col.target * stride + e.dst] += value;
-          total[static_cast<std::size_t>(col.target)] += value;
-        } else {
-          step.finished += value;
-          if (request.finished_by_state)
-            out.finished_by_state[(out.finished.size()) * static_cast<std::size_t>(S) + static_cast<std::size_t>(col.state)] += value;
-        }
-      }
+    if (request.finished_by_state) {
+      const std::size_t at = out.finished.size() * static_cast<std::size_t>(S);
+      out.finished_by_state.resize(at + static_cast<std::size_t>(S), 0.0);
+      for (const Part& part : parts)
+        for (std::size_t s = 0; s < static_cast<std::size_t>(S); ++s) out.finished_by_state[at + s] += part.sums[t % 3].finished_by_state[s];
     }
     out.finished.push_back(step.finished);
     interruptions.add(step.interruptions);
     waiting.add(step.waiting);
     penalty.add(step.penalty);
-    std::swap(now, next);
+  };
+
+  if (!two_threads) {
+    // One part, or two one after the other over shared buffers. (One part's penalty sum starts
+    // from the tally's; two parts' are added to it.)
+    for (std::size_t t = 1;; ++t) {
+      StepTally step;
+      if (!open_step(t, step)) break;
+      work_of_part(k, plan_of(t), parts[0], t, blocks_of(t), rows_at(t), parts.size() == 1 ? step.penalty : 0.0, false);
+      if (parts.size() == 2) work_of_part(k, plan_of(t), parts[1], t, blocks_of(t), rows_at(t), 0.0, false);
+      close_step(t, step);
+    }
+  } else {
+    // The two parts on two threads, a step apart at most. A part's sent cells of step t say more
+    // than the rows: it has copied the other's cells of step t - 1 (so the other may send the next
+    // in their place) and is done with step t - 1 (so its sums of that step may be read). The
+    // upper part waits for the lower's cells of step t - 1, copies them and sums step t. The lower
+    // part sums step t, then waits for the upper's cells of step t, copies them, closes step t - 1
+    // and opens step t, which ends the run where nothing is left (its sums of step t are then
+    // dropped): the books run a step behind, while the other's lines come. Each part claims the
+    // lines it will write at the start of its step.
+    std::atomic<bool> stop{false};
+    parallel_for(2, 2, [&](std::size_t q) {
+      Part& part = parts[q];
+      auto claim_lines = [&](std::size_t t) {
+        for (std::size_t l = 0; l < part.lines; ++l) claim_line(&part.exchange[(t % 2) * part.lines + l]);
+        if (q == 0) return;
+        const PartSums& sums = part.sums[t % 3];
+        claim_line(&sums);
+        for (std::size_t a = 0; a < slots; a += kLanes) claim_line(sums.total.data() + a);
+        claim_line(sums.total.data() + slots - 1);
+      };
+      try {
+        if (q == 1) {
+          for (std::size_t t = 1;; ++t) {
+            if (t > 1) {
+              if (!await_halo(parts[0], t - 1, stop)) return;
+              copy_halo(part, parts[0], t - 1);
+            }
+            claim_lines(t);
+            work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, true);
+          }
+        }
+        StepTally pending;
+        for (std::size_t t = 1;; ++t) {
+          claim_lines(t);
+          work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, true);
+          if (!await_halo(parts[1], t, stop)) return;
+          if (t > 1) {  // the books read them next
+            const PartSums& upper = parts[1].sums[(t - 1) % 3];
+            for (std::size_t a = 0; a < slots; a += kLanes) __builtin_prefetch(upper.total.data() + a);
+          }
+          copy_halo(part, parts[1], t);
+          if (t > 1) close_step(t - 1, pending);
+          if (!open_step(t, pending)) break;
+        }
+        stop.store(true, std::memory_order_release);
+      } catch (...) {
+        stop.store(true, std::memory_order_release);
+        throw;
+      }
+    });
   }
   out.interruptions = interruptions.value();
   out.waiting_steps = waiting.value();

@@ -5,6 +5,8 @@
 // linear map: each column of the state after a step's work is a sum of shifted columns of the
 // state after the previous step's work, computed a tile of rows at a time in registers, with the
 // few rows the work sends elsewhere (the floor of lost work, completion) added a run at a time.
+// A large step is summed in two parts of the rows, on two threads where the request gives them
+// (docs/method.md section 7, "Two parts of the rows").
 #pragma once
 
 #include <optional>

@@ -80,6 +80,7 @@ DurationDistribution exact_by_time_steps(const JobModel& job, const climate::Sea
   detail::TimeStepsRequest request;
   request.tail_tolerance = options.tail_tolerance;
   request.max_steps = options.max_steps;
+  request.threads = options.threads;
   const detail::TimeStepsRun run = detail::run_time_steps(rules, process, std::move(mass), request);
   DurationDistribution out;
   out.time_step_h = process.time_step_h;

@@ -55,8 +55,9 @@ struct ExactOptions {
   /// Cap on the horizon [steps]; reaching it is not an error, the remaining mass is the tail.
   std::size_t max_steps = 1'000'000;
   ExactAlgorithm algorithm = ExactAlgorithm::automatic;
-  /// Threads for the level-passage engine's passages (0: all cores); 1 where the caller already
-  /// runs distributions in parallel. Results do not depend on it.
+  /// Threads for the level-passage engine's passages and for the two parts of the rows of a
+  /// large time-step run (0: all cores); 1 where the caller already runs distributions in
+  /// parallel. Results do not depend on it.
   int threads = 1;
 };
 

@@ -132,8 +132,11 @@ std::vector<JobRun> run_job(const JobModel& model, const JobWeather& weather, co
     if (method == JobMethod::exact) {
       progress.say(fmt::format("jobs: exact distribution, {} start month(s) ...", months.size()));
       std::vector<JobRun> part(months.size());
+      // One start month may use the cores itself (the time-step engine's two parts of the rows).
+      ExactOptions options;
+      options.threads = months.size() == 1 ? request.threads : 1;
       parallel_for(months.size(), request.threads, [&](std::size_t i) {
-        DurationDistribution d = exact_distribution(job, process_for(weather, months[i]), start_for(months[i]));
+        DurationDistribution d = exact_distribution(job, process_for(weather, months[i]), start_for(months[i]), options);
         const double mean = mean_h(d), spread = std_h(d), tail = d.tail_mass;
         part[i] = run_of(months[i], JobMethod::exact, std::move(d), mean, spread);
         part[i].unresolved_tail = tail;

@@ -27,6 +27,12 @@ struct TimeStepsRequest {
   /// Run the reference engine, column by column, even where the one-pass engine (fused_steps.hpp)
   /// applies; the tests compare the two.
   bool by_columns = false;
+  /// Threads for the one-pass engine's two parts of the rows where a step is large (0: all
+  /// cores; more than 2 are not used). Results do not depend on it.
+  int threads = 1;
+  /// The one-pass engine's rows in two parts wherever the rules allow, however small the step
+  /// (the tests run small chains so).
+  bool always_two_parts = false;
 };
 
 struct TimeStepsRun {
@@ -38,6 +44,7 @@ struct TimeStepsRun {
   double penalty_steps = 0.0;             ///< expected number over the run
   double remaining = 0.0;                 ///< unfinished mass at the end
   bool one_pass = false;                  ///< true if the one-pass engine ran (fused_steps.hpp)
+  int row_parts = 0;                      ///< the one-pass engine's parts of the rows: 1 or 2
 };
 
 /// Propagates `mass` (rows r = p L + d, progress p and delay d with L delay levels; columns

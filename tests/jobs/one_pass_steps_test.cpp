@@ -1,6 +1,7 @@
 // The one-pass step engine (docs/method.md section 7, "One pass per step") against the reference
 // engine, column by column, on every shipped chain (stationary and seasonal) with every penalty
-// and with hysteresis, and on random chains.
+// and with hysteresis, and on random chains; in one part of the rows and in two, on one thread
+// and on two.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "climate/io/climate_reader.hpp"
 #include "climate/io/series_reader.hpp"
 #include "climate/series/series_statistics.hpp"
+#include "core/interrupt.hpp"
 #include "jobs/job_duration.hpp"
 #include "jobs/job_rules.hpp"
 #include "jobs/time_steps.hpp"
@@ -33,7 +35,15 @@ struct Case {
   std::size_t max_steps = 1'000'000;
 };
 
-detail::TimeStepsRun run(const Case& c, bool by_columns) {
+// How a case is run: the reference engine, or the one-pass engine in its own parts of the rows or
+// in two parts always, on one thread or two.
+struct Engine {
+  bool by_columns = false;
+  bool always_two_parts = false;
+  int threads = 1;
+};
+
+detail::TimeStepsRun run(const Case& c, const Engine& engine) {
   const detail::RuleTable rules = detail::compile_rules(c.job, c.process->time_step_h);
   const int S = rules.states;
   const long levels = rules.phases / 2 / rules.steps_needed;
@@ -44,8 +54,23 @@ detail::TimeStepsRun run(const Case& c, bool by_columns) {
   request.first_progress = c.first_progress;
   request.finished_by_state = c.by_state;
   request.max_steps = c.max_steps;
-  request.by_columns = by_columns;
+  request.by_columns = engine.by_columns;
+  request.always_two_parts = engine.always_two_parts;
+  request.threads = engine.threads;
   return detail::run_time_steps(rules, *c.process, std::move(mass), request);
+}
+
+detail::TimeStepsRun run(const Case& c, bool by_columns) { return run(c, Engine{by_columns}); }
+
+// Two parts of the rows give the same numbers on one thread as on two, to the bit.
+void expect_identical_runs(const detail::TimeStepsRun& one, const detail::TimeStepsRun& two, const std::string& label) {
+  EXPECT_EQ(one.row_parts, two.row_parts) << label;
+  EXPECT_TRUE(one.finished == two.finished) << label;
+  EXPECT_TRUE(one.finished_by_state == two.finished_by_state) << label;
+  EXPECT_EQ(one.interruptions, two.interruptions) << label;
+  EXPECT_EQ(one.waiting_steps, two.waiting_steps) << label;
+  EXPECT_EQ(one.penalty_steps, two.penalty_steps) << label;
+  EXPECT_EQ(one.remaining, two.remaining) << label;
 }
 
 // Both engines stop when less than the tail tolerance is unfinished; their sums round
@@ -80,7 +105,7 @@ TEST(OnePassSteps, EqualTheReferenceOnEveryShippedChainPenaltyAndHysteresis) {
                                      {"nora3", &nora3_chain, 4, 4},
                                      {"nora3 hysteresis", &nora3_chain, 4, 3},
                                      {"nora3 from March", &nora3_march, 4, 4}};
-  int one_pass = 0;
+  int one_pass = 0, two_parts = 0;
   for (const Chain& chain : chains)
     for (const std::string penalty : {"none", "lost-work:12", "lost-work:24", "restart-delay:6"})
       // 240 h; 7.5 h (a partial last step, every interrupted row falls to the floor); 1 h (one step).
@@ -96,8 +121,15 @@ TEST(OnePassSteps, EqualTheReferenceOnEveryShippedChainPenaltyAndHysteresis) {
         one_pass += fast.one_pass ? 1 : 0;
         expect_same_run(fast, reference, label);
         EXPECT_GT(reference.finished.size(), 10u) << label;  // the comparison has teeth
+        // The rows in two parts (docs/method.md section 7, "Two parts of the rows"), which
+        // these chains are too small to take by themselves, on one thread and on two.
+        const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
+        two_parts += one.row_parts == 2 ? 1 : 0;
+        expect_same_run(one, reference, label + " in two parts");
+        expect_identical_runs(one, two, label + " in two parts");
       }
   EXPECT_EQ(one_pass, 60);
+  EXPECT_EQ(two_parts, 20);  // the 240 h jobs: a 7.5 h or 1 h job has too few rows to part
 }
 
 // As a level passage runs them: mass that starts part-way up, split by the completing sea state.
@@ -115,6 +147,10 @@ TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
     EXPECT_TRUE(fast.one_pass) << penalty;
     ASSERT_EQ(fast.finished_by_state.size(), fast.finished.size() * 8) << penalty;
     expect_same_run(fast, reference, penalty);
+    const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
+    EXPECT_EQ(one.row_parts, 2) << penalty;
+    expect_same_run(one, reference, penalty + " in two parts");
+    expect_identical_runs(one, two, penalty + " in two parts");
   }
   // The per-row tally of interruptions the level passages' floor bound reads.
   const detail::RuleTable rules = detail::compile_rules(test::job_with_limits(8, 3, 3, 48.0, "lost-work:12"), process.time_step_h);
@@ -148,7 +184,29 @@ TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
     EXPECT_EQ(reference.finished.size(), limit);
     EXPECT_GT(fast.remaining, 0.5);
     expect_same_run(fast, reference, "limit " + std::to_string(limit));
+    // Two threads sum a step ahead of the books: the step beyond the limit is dropped.
+    const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
+    EXPECT_EQ(two.row_parts, 2);
+    EXPECT_EQ(two.finished.size(), limit);
+    expect_same_run(two, reference, "limit " + std::to_string(limit) + " in two parts");
+    expect_identical_runs(one, two, "limit " + std::to_string(limit) + " in two parts");
   }
+}
+
+// An interruption (Ctrl-C) stops a run on two threads as it does one on one: the thread that keeps
+// the books throws, the other stops waiting for it, and both are joined.
+TEST(OnePassSteps, InTwoPartsOnTwoThreadsStopWhenInterrupted) {
+  const auto marin = climate::read_climate((test::source_dir() / "climates/northsea-marin1986").string());
+  const auto process = climate::stationary_process(marin.require_chain());
+  Case c;
+  c.process = &process;
+  c.start = climate::stationary_distribution(process.matrices.front());
+  c.job = test::job_with_limits(8, 3, 3, 240.0, "lost-work:24");
+  ASSERT_GT(run(c, false).finished.size(), 64u);  // the run looks for an interruption every 64 steps
+  request_interrupt();
+  EXPECT_THROW(run(c, Engine{false, true, 2}), Interrupted);
+  clear_interrupt();
+  EXPECT_EQ(run(c, Engine{false, true, 2}).row_parts, 2);  // and the next run is not affected
 }
 
 // A column's tiles start at the shift of the columns feeding it modulo 8 (so that their reads
@@ -188,6 +246,7 @@ TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
     }
     return P;
   };
+  int two_parts = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const auto S = static_cast<Eigen::Index>(2 + static_cast<int>(uniform() * 8));
     climate::SeaStateProcess process;
@@ -212,7 +271,12 @@ TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
     const auto fast = run(c, false), reference = run(c, true);
     EXPECT_TRUE(fast.one_pass) << label;
     expect_same_run(fast, reference, label);
+    const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
+    two_parts += one.row_parts == 2 ? 1 : 0;
+    expect_same_run(one, reference, label + " in two parts");
+    expect_identical_runs(one, two, label + " in two parts");
   }
+  EXPECT_GE(two_parts, 20);
 }
 
 // The hourly ERA5 South China Sea series of the shared data in 61 classes of 0.1 m (as
@@ -237,4 +301,7 @@ TEST(OnePassSteps, EqualTheReferenceOnTheHourlyEra5Chain) {
   EXPECT_TRUE(fast.one_pass);
   EXPECT_GT(reference.finished.size(), 10'000u);
   expect_same_run(fast, reference, "era5");
+  // A step of some 360 columns of 240 rows: the engine takes two parts of the rows by itself.
+  EXPECT_EQ(fast.row_parts, 2);
+  expect_identical_runs(fast, run(c, Engine{false, false, 2}), "era5 on two threads");
 }
