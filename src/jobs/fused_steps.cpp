@@ -5,7 +5,6 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
-
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -57,13 +56,12 @@ struct Term {
 constexpr int kLanes = 8;
 typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
 
-// Every slot's (of [slot_begin, slot_end)) blocks [block_begin, block_end) of 8 rows from row `lead` as the sum over the slot's
-// terms terms[first[a], first[a + 1]) of value * base[offset + r], in tiles of kTile rows and a last
-// tile of the blocks left; rows [0, lead) (from block 0) and rows from valid_rows on are stored as
-// zeros (the rows past
-// the last block are left as they are: zero, as no step writes fewer rows than the one before).
-// total[a] receives the sum of slot a's blocks (in kLanes parts, added in turn). Slot by slot, each term's
-// column is read in order (a few streams the processor's prefetcher follows), a tile of rows at a
+// Every slot's first `blocks` blocks of 8 rows from row `lead` as the sum over the slot's terms
+// terms[first[a], first[a + 1]) of value * base[offset + r], in tiles of kTile rows and a last tile
+// of the blocks left; rows from valid_rows on, and with `zero_lead` rows [0, lead), are stored as
+// zeros (the rows past the last block are left as they are: zero, as no step writes fewer rows
+// than the one before). total[a] receives the sum of slot a's blocks (in kLanes parts, added in
+// turn). Slot by slot, each term's column is read in order (a few streams the processor's prefetcher follows), a tile of rows at a
 // time summed in registers. (Lanes are read and written through casts, not passed to or returned
 // from functions, so that no clone's calling convention depends on the register width.)
 WORKABILITY_VECTOR_CLONES
@@ -327,7 +325,6 @@ struct Buffer {
   return out;
 }
 
-
 // docs/method.md section 7, "Two parts of the rows". Where a step is large, every slot's rows are
 // summed in two parts, the lower rows [0, b_a) and the upper [b_a, n) with b_a = lead_a + 8 K; on
 // two threads each part has buffers of its own. A part reads a few cells of the other's rows (the
@@ -369,10 +366,11 @@ struct alignas(64) Part {
   Buffer* buffers[2] = {};             // the rows after step t's work are in buffers[t % 2]; on one thread the parts share them
   std::vector<std::pair<std::size_t, std::size_t>> runs;  // (column, exception run) whose rows it holds, by column
   std::vector<std::size_t> shapes;     // those runs' shapes
-  // On two threads: the cells it reads of the other part, in the order the other sends them, and
-  // the cells it sends. The slots are ordered so that [0, read_first) hold all it sends: it sums
-  // those first and sends them, or, where an exception run writes one of them, after the runs.
-  std::vector<HaloRows> halo, sent_rows;
+  // On two threads: the cells it reads of the other part, in the order the other sends them (the
+  // other part's `halo` is what this one sends). The slots are ordered so that [0, read_first)
+  // hold all it sends: it sums those first and sends them, or, where an exception run writes one
+  // of them, after the runs.
+  std::vector<HaloRows> halo;
   std::size_t read_first = 0;
   bool send_after_runs = false;
   std::size_t lines = 0;                     // exchange lines a step, at least one (the other part waits on it)
@@ -432,12 +430,12 @@ void claim_line(const void* p) {
 #endif
 }
 
-// Sends the cells the other part reads of the rows after step t's work.
-void send_halo(Part& part, std::size_t t) {
+// Sends `cells` (the other part's halo) of the rows after step t's work.
+void send_halo(Part& part, const std::vector<HaloRows>& cells, std::size_t t) {
   const double* rows = part.buffers[t % 2]->base;
   StampedLine* line = &part.exchange[(t % 2) * part.lines];
   std::size_t cell = 0;
-  for (const HaloRows& h : part.sent_rows)
+  for (const HaloRows& h : cells)
     for (int r = 0; r < h.count; ++r, ++cell) line[cell / kCellsPerLine].cells[cell % kCellsPerLine] = rows[h.offset + r];
   for (std::size_t l = 0; l < part.lines; ++l) line[l].step.store(t, std::memory_order_release);
 }
@@ -462,12 +460,13 @@ void copy_halo(Part& to, const Part& from, std::size_t t) {
 }
 
 // The part's share of step t's work under `plan`: its blocks of every slot (up to `blocks` from
-// each lead) from the rows after step t - 1's work into buffers[t % 2] (with `send`, the slots the
-// other part reads first, and sends them); then the exception runs whose rows it holds, a run of
-// rows at a time (a run's rows all go to one place): each shape's sums over the rows of every slot
-// it reads, then each run's as P(i, j) times those. `penalty` is where its penalty sum starts.
+// each lead) from the rows after step t - 1's work into buffers[t % 2]; on two threads it sends
+// the cells `send` (the other part's halo), summing the slots that hold them first. Then the
+// exception runs whose rows it holds, a run of rows at a time (a run's rows all go to one place):
+// each shape's sums over the rows of every slot it reads, then each run's as P(i, j) times those.
+// `penalty` is where its penalty sum starts.
 void work_of_part(const StepContext& k, const MatrixPlan& plan, Part& part, std::size_t t, int blocks, int rows, double penalty,
-                  bool send) {
+                  const std::vector<HaloRows>* send) {
   const Buffer& now = *part.buffers[(t - 1) % 2];
   Buffer& next = *part.buffers[t % 2];
   PartSums& sums = send ? part.making : part.sums[t % 3];
@@ -478,7 +477,7 @@ void work_of_part(const StepContext& k, const MatrixPlan& plan, Part& part, std:
   };
   const std::size_t first_slots = send ? part.read_first : 0;
   sum_slots(0, first_slots);
-  if (send && !part.send_after_runs) send_halo(part, t);
+  if (send && !part.send_after_runs) send_halo(part, *send, t);
   sum_slots(first_slots, k.slots);
   for (const std::size_t r : part.shapes) {
     const RunShape& shape = k.shapes[r];
@@ -517,7 +516,7 @@ void work_of_part(const StepContext& k, const MatrixPlan& plan, Part& part, std:
   sums.finished = finished;
   sums.penalty = penalty;
   if (!send) return;
-  if (part.send_after_runs) send_halo(part, t);
+  if (part.send_after_runs) send_halo(part, *send, t);
   PartSums& out = part.sums[t % 3];
   std::copy(sums.total.begin(), sums.total.end(), out.total.begin());
   std::copy(sums.finished_by_state.begin(), sums.finished_by_state.end(), out.finished_by_state.begin());
@@ -602,9 +601,9 @@ std::vector<Part> parts_of_rows(const StepContext& k, const std::vector<MatrixPl
   }
   for (std::size_t q = 0; q < 2; ++q) {
     Part& part = parts[q];
-    part.sent_rows = parts[1 - q].halo;
+    const std::vector<HaloRows>& sent_cells = parts[1 - q].halo;
     std::size_t sent = 0;
-    for (const HaloRows& h : part.sent_rows) {
+    for (const HaloRows& h : sent_cells) {
       sent += static_cast<std::size_t>(h.count);
       part.read_first = std::max(part.read_first, static_cast<std::size_t>(h.offset / k.stride) + 1);
     }
@@ -614,7 +613,7 @@ std::vector<Part> parts_of_rows(const StepContext& k, const std::vector<MatrixPl
       const MassColumn& col = k.columns[c];
       if (col.exceptions[j].dst < 0) continue;
       const std::ptrdiff_t cell = col.target * k.stride + col.exceptions[j].dst;
-      for (const HaloRows& h : part.sent_rows)
+      for (const HaloRows& h : sent_cells)
         if (cell >= h.offset && cell < h.offset + h.count) part.send_after_runs = true;
     }
   }
@@ -847,8 +846,8 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     for (std::size_t t = 1;; ++t) {
       StepTally step;
       if (!open_step(t, step)) break;
-      work_of_part(k, plan_of(t), parts[0], t, blocks_of(t), rows_at(t), parts.size() == 1 ? step.penalty : 0.0, false);
-      if (parts.size() == 2) work_of_part(k, plan_of(t), parts[1], t, blocks_of(t), rows_at(t), 0.0, false);
+      work_of_part(k, plan_of(t), parts[0], t, blocks_of(t), rows_at(t), parts.size() == 1 ? step.penalty : 0.0, nullptr);
+      if (parts.size() == 2) work_of_part(k, plan_of(t), parts[1], t, blocks_of(t), rows_at(t), 0.0, nullptr);
       close_step(t, step);
     }
   } else {
@@ -879,13 +878,13 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
               copy_halo(part, parts[0], t - 1);
             }
             claim_lines(t);
-            work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, true);
+            work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, &parts[0].halo);
           }
         }
         StepTally pending;
         for (std::size_t t = 1;; ++t) {
           claim_lines(t);
-          work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, true);
+          work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, &parts[1].halo);
           if (!await_halo(parts[1], t, stop)) return;
           if (t > 1) {  // the books read them next
             const PartSums& upper = parts[1].sums[(t - 1) % 3];

@@ -86,6 +86,15 @@ void expect_same_run(const detail::TimeStepsRun& fast, const detail::TimeStepsRu
   EXPECT_NEAR(fast.remaining, reference.remaining, 1e-11) << label;
 }
 
+// The case in two parts of the rows on one thread and on two: the same as the reference, and the
+// two runs identical to the bit; returns the one-thread run.
+detail::TimeStepsRun expect_same_in_two_parts(const Case& c, const detail::TimeStepsRun& reference, const std::string& label) {
+  const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
+  expect_same_run(one, reference, label + " in two parts");
+  expect_identical_runs(one, two, label + " in two parts");
+  return one;
+}
+
 }  // namespace
 
 TEST(OnePassSteps, EqualTheReferenceOnEveryShippedChainPenaltyAndHysteresis) {
@@ -123,10 +132,7 @@ TEST(OnePassSteps, EqualTheReferenceOnEveryShippedChainPenaltyAndHysteresis) {
         EXPECT_GT(reference.finished.size(), 10u) << label;  // the comparison has teeth
         // The rows in two parts (docs/method.md section 7, "Two parts of the rows"), which
         // these chains are too small to take by themselves, on one thread and on two.
-        const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
-        two_parts += one.row_parts == 2 ? 1 : 0;
-        expect_same_run(one, reference, label + " in two parts");
-        expect_identical_runs(one, two, label + " in two parts");
+        two_parts += expect_same_in_two_parts(c, reference, label).row_parts == 2 ? 1 : 0;
       }
   EXPECT_EQ(one_pass, 60);
   EXPECT_EQ(two_parts, 20);  // the 240 h jobs: a 7.5 h or 1 h job has too few rows to part
@@ -147,10 +153,7 @@ TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
     EXPECT_TRUE(fast.one_pass) << penalty;
     ASSERT_EQ(fast.finished_by_state.size(), fast.finished.size() * 8) << penalty;
     expect_same_run(fast, reference, penalty);
-    const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
-    EXPECT_EQ(one.row_parts, 2) << penalty;
-    expect_same_run(one, reference, penalty + " in two parts");
-    expect_identical_runs(one, two, penalty + " in two parts");
+    EXPECT_EQ(expect_same_in_two_parts(c, reference, penalty).row_parts, 2) << penalty;
   }
   // The per-row tally of interruptions the level passages' floor bound reads.
   const detail::RuleTable rules = detail::compile_rules(test::job_with_limits(8, 3, 3, 48.0, "lost-work:12"), process.time_step_h);
@@ -185,11 +188,9 @@ TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
     EXPECT_GT(fast.remaining, 0.5);
     expect_same_run(fast, reference, "limit " + std::to_string(limit));
     // Two threads sum a step ahead of the books: the step beyond the limit is dropped.
-    const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
-    EXPECT_EQ(two.row_parts, 2);
-    EXPECT_EQ(two.finished.size(), limit);
-    expect_same_run(two, reference, "limit " + std::to_string(limit) + " in two parts");
-    expect_identical_runs(one, two, "limit " + std::to_string(limit) + " in two parts");
+    const auto parted = expect_same_in_two_parts(c, reference, "limit " + std::to_string(limit));
+    EXPECT_EQ(parted.row_parts, 2);
+    EXPECT_EQ(parted.finished.size(), limit);  // and so the two-thread run's, identical to it
   }
 }
 
@@ -271,10 +272,7 @@ TEST(OnePassSteps, EqualTheReferenceOnRandomChains) {
     const auto fast = run(c, false), reference = run(c, true);
     EXPECT_TRUE(fast.one_pass) << label;
     expect_same_run(fast, reference, label);
-    const auto one = run(c, Engine{false, true, 1}), two = run(c, Engine{false, true, 2});
-    two_parts += one.row_parts == 2 ? 1 : 0;
-    expect_same_run(one, reference, label + " in two parts");
-    expect_identical_runs(one, two, label + " in two parts");
+    two_parts += expect_same_in_two_parts(c, reference, label).row_parts == 2 ? 1 : 0;
   }
   EXPECT_GE(two_parts, 20);
 }
