@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -56,77 +57,100 @@ struct Term {
 constexpr int kLanes = 8;
 typedef double Lanes __attribute__((vector_size(64), aligned(8), may_alias));
 
-// Every slot's first `blocks` blocks of 8 rows from row `lead` as the sum over the slot's terms
-// terms[first[a], first[a + 1]) of value * base[offset + r], in tiles of kTile rows and a last tile
-// of the blocks left; rows from valid_rows on, and with `zero_lead` rows [0, lead), are stored as
-// zeros (the rows past the last block are left as they are: zero, as no step writes fewer rows
-// than the one before). total[a] receives the sum of slot a's blocks (in kLanes parts, added in
-// turn). Slot by slot, each term's column is read in order (a few streams the processor's prefetcher follows), a tile of rows at a
-// time summed in registers. (Lanes are read and written through casts, not passed to or returned
-// from functions, so that no clone's calling convention depends on the register width.)
+// The step's expectations ("books": mass left, waiting, interruptions, penalty) are each linear in
+// the slots' totals, one weight per slot; the kernel adds weight times total as it makes each.
+constexpr std::size_t kBooks = 4;
+typedef double Books __attribute__((vector_size(8 * kBooks), aligned(8), may_alias));
+
+// One tile of B blocks of a slot: the sum over its terms [begin, end) of value * base[offset +
+// r0 + r], zeros from row `valid` of the tile on, stored at o; its blocks are added to
+// column_sum in turn. (A template of the block count, so that every tile's loops have fixed
+// bounds and no branch; inlined into each clone, which compiles it for its own instructions.)
+template <int B>
+[[gnu::always_inline]] inline void sum_tile(const double* __restrict base, const Term* __restrict terms, std::size_t begin,
+                                            std::size_t end, int r0, int valid, double* __restrict o, Lanes& column_sum) {
+  // Two sets of accumulators, so that consecutive terms do not wait on each other's additions.
+  Lanes x[B] = {}, y[B] = {};
+  std::size_t e = begin;
+  for (; e + 1 < end; e += 2) {
+    const double* u = base + terms[e].offset + r0;
+    const double* v = base + terms[e + 1].offset + r0;
+    const double cu = terms[e].value, cv = terms[e + 1].value;
+    for (int k = 0; k < B; ++k) {
+      x[k] += cu * *reinterpret_cast<const Lanes*>(u + kLanes * k);
+      y[k] += cv * *reinterpret_cast<const Lanes*>(v + kLanes * k);
+    }
+  }
+  if (e < end) {
+    const double* u = base + terms[e].offset + r0;
+    const double cu = terms[e].value;
+    for (int k = 0; k < B; ++k) x[k] += cu * *reinterpret_cast<const Lanes*>(u + kLanes * k);
+  }
+  for (int k = 0; k < B; ++k) x[k] += y[k];
+  if (valid < B * kLanes) {  // the last rows of the job: zeros past valid_rows
+    double cells[B * kLanes];
+    for (int k = 0; k < B; ++k) *reinterpret_cast<Lanes*>(cells + kLanes * k) = x[k];
+    std::fill(cells + std::max(0, valid), cells + B * kLanes, 0.0);
+    for (int k = 0; k < B; ++k) x[k] = *reinterpret_cast<const Lanes*>(cells + kLanes * k);
+  }
+  for (int k = 0; k < B; ++k) {
+    *reinterpret_cast<Lanes*>(o + kLanes * k) = x[k];
+    column_sum += x[k];
+  }
+}
+
+// The slots slot_list[0, slots), each its first `blocks` blocks of 8 rows from row `lead` as the
+// sum over the slot's terms terms[first[a], first[a + 1]) of value * base[offset + r], in tiles
+// of kTile rows and a last tile of the blocks left; rows from valid_rows on, and with `zero_lead`
+// rows [0, lead), are stored as zeros (the rows past the last block are left as they are: zero,
+// as no step writes fewer rows than the one before). total[a] receives the sum of slot a's blocks
+// (in kLanes parts, added in turn), and books[m] (m < kBooks) adds book_weights[kBooks a + m]
+// times that sum. Slot by slot, each term's column is read in order (a few streams the
+// processor's prefetcher follows), a tile of rows at a time summed in registers. (Lanes are read
+// and written through casts, and go to no function that is not inlined, so that no clone's
+// calling convention depends on the register width.)
 WORKABILITY_VECTOR_CLONES
 void sum_of_terms(const double* __restrict base, double* __restrict out, std::ptrdiff_t stride, int blocks, int valid_rows,
-                  const Term* __restrict terms, const std::size_t* __restrict first, const int* __restrict lead, std::size_t slots,
-                  bool zero_lead, double* __restrict total) {
+                  const Term* __restrict terms, const std::size_t* __restrict first, const int* __restrict lead,
+                  const int* __restrict slot_list, std::size_t slots, bool zero_lead, double* __restrict total,
+                  const double* __restrict book_weights, double* __restrict books) {
   constexpr int V = kTile / kLanes;
-  for (std::size_t a = 0; a < slots; ++a) {
+  Books book_sum = *reinterpret_cast<const Books*>(books);
+  static_assert(V == 6, "the last tile's cases below are those of six blocks a tile");
+  for (std::size_t i = 0; i < slots; ++i) {
+    const auto a = static_cast<std::size_t>(slot_list[i]);
     Lanes column_sum = {};
     const std::size_t begin = first[a], end = first[a + 1];
     double* column = out + static_cast<std::ptrdiff_t>(a) * stride;
     const int start = lead[a], stop = start + kLanes * blocks;
     if (zero_lead) std::fill(column, column + start, 0.0);
-    for (int r0 = start; r0 < stop; r0 += kTile) {
-      const int tile_blocks = std::min(V, (stop - r0 + kLanes - 1) / kLanes);  // V but in the last tile
-      // Two sets of accumulators, so that consecutive terms do not wait on each other's additions.
-      Lanes x[V] = {}, y[V] = {};
-      std::size_t e = begin;
-      for (; e + 1 < end; e += 2) {
-        const double* u = base + terms[e].offset + r0;
-        const double* v = base + terms[e + 1].offset + r0;
-        const double cu = terms[e].value, cv = terms[e + 1].value;
-        for (int k = 0; k < V; ++k)
-          if (k < tile_blocks) {
-            x[k] += cu * *reinterpret_cast<const Lanes*>(u + kLanes * k);
-            y[k] += cv * *reinterpret_cast<const Lanes*>(v + kLanes * k);
-          }
-      }
-      if (e < end) {
-        const double* u = base + terms[e].offset + r0;
-        const double cu = terms[e].value;
-        for (int k = 0; k < V; ++k)
-          if (k < tile_blocks) x[k] += cu * *reinterpret_cast<const Lanes*>(u + kLanes * k);
-      }
-      for (int k = 0; k < V; ++k) x[k] += y[k];
-      const int valid = std::max(0, std::min(tile_blocks * kLanes, valid_rows - r0));
-      if (valid < tile_blocks * kLanes) {  // the last rows of the job: zeros past valid_rows
-        double cells[kTile];
-        for (int k = 0; k < V; ++k) *reinterpret_cast<Lanes*>(cells + kLanes * k) = x[k];
-        std::fill(cells + valid, cells + kTile, 0.0);
-        for (int k = 0; k < V; ++k) x[k] = *reinterpret_cast<const Lanes*>(cells + kLanes * k);
-      }
-      double* o = column + r0;
-      for (int k = 0; k < V; ++k)
-        if (k < tile_blocks) {
-          *reinterpret_cast<Lanes*>(o + kLanes * k) = x[k];
-          column_sum += x[k];
-        }
+    int r0 = start;
+    for (; r0 + kTile <= stop; r0 += kTile) sum_tile<V>(base, terms, begin, end, r0, valid_rows - r0, column + r0, column_sum);
+    switch ((stop - r0) / kLanes) {  // the last tile, of fewer blocks
+      case 1: sum_tile<1>(base, terms, begin, end, r0, valid_rows - r0, column + r0, column_sum); break;
+      case 2: sum_tile<2>(base, terms, begin, end, r0, valid_rows - r0, column + r0, column_sum); break;
+      case 3: sum_tile<3>(base, terms, begin, end, r0, valid_rows - r0, column + r0, column_sum); break;
+      case 4: sum_tile<4>(base, terms, begin, end, r0, valid_rows - r0, column + r0, column_sum); break;
+      case 5: sum_tile<5>(base, terms, begin, end, r0, valid_rows - r0, column + r0, column_sum); break;
+      default: break;
     }
     double sum = 0.0;
     for (int k = 0; k < kLanes; ++k) sum += column_sum[k];
     total[a] = sum;
+    book_sum += sum * *reinterpret_cast<const Books*>(book_weights + kBooks * a);
   }
+  *reinterpret_cast<Books*>(books) = book_sum;
 }
 
-// The same for slots [slot_begin, slot_end) and blocks [block_begin, block_end): the rows from
+// The same for the slots slot_list[0, count) and blocks [block_begin, block_end): the rows from
 // 8 block_begin on are those of a job that starts there.
 void sum_of_terms(const double* base, double* out, std::ptrdiff_t stride, int block_begin, int block_end, int valid_rows,
-                  const Term* terms, const std::size_t* first, const int* lead, std::size_t slot_begin, std::size_t slot_end,
-                  double* total) {
-  if (slot_end <= slot_begin) return;
+                  const Term* terms, const std::size_t* first, const int* lead, const int* slot_list, std::size_t count,
+                  double* total, const double* book_weights, double* books) {
+  if (count == 0) return;
   const std::ptrdiff_t rows_in = kLanes * block_begin;
-  sum_of_terms(base + rows_in, out + rows_in + static_cast<std::ptrdiff_t>(slot_begin) * stride, stride, block_end - block_begin,
-               valid_rows - static_cast<int>(rows_in), terms, first + slot_begin, lead + slot_begin, slot_end - slot_begin,
-               block_begin == 0, total + slot_begin);
+  sum_of_terms(base + rows_in, out + rows_in, stride, block_end - block_begin, valid_rows - static_cast<int>(rows_in), terms, first,
+               lead, slot_list, count, block_begin == 0, total, book_weights, books);
 }
 
 // The sum of x[0, rows) in eight partial sums, so that the additions do not form one chain.
@@ -188,11 +212,19 @@ struct Source {
   double value = 0.0;  // P(i, j): mass column (on, d, j) = sum of value * after-work slot (on, d, i)
 };
 
+// The books of a step are linear in the slots' totals after the last step's work: the mass left
+// is the sum over the columns c and their sources i of P(i, j_c) total_i, the waiting the same
+// sum weighted by column c's waiting, and so on. So each is one weight per slot, the sum over the
+// columns the slot feeds: kBooks weights per slot, in this order.
+enum Book : std::size_t { remaining_book, waiting_book, interruptions_book, penalty_book };
+
 // What one transition matrix makes of the map.
 struct MatrixPlan {
+  std::size_t index = 0;                     // among the process's matrices
   std::vector<Term> terms;                   // slot a's terms are [first[a], first[a + 1])
   std::vector<std::size_t> first;
   std::vector<std::vector<Source>> sources;  // per mass column
+  std::vector<double> books;                 // book m's weight of slot a is books[kBooks a + m]
 };
 
 // Columns (on, d, s) are numbered (on L + d) S + s with L delay levels.
@@ -295,33 +327,35 @@ struct Buffer {
   Buffer& operator=(Buffer&&) = default;
 };
 
-// Each column's mass at the start of a step from the slots' totals after the last step's work,
-// and their sum. (This and the next are functions of their own so that their sums stay in
-// registers: inlined into the long step loop, GCC 12 kept them in memory.)
-[[gnu::noinline]] double masses_at_step_start(const std::vector<std::vector<Source>>& sources, const std::vector<double>& total,
-                                              std::vector<double>& column_mass) {
-  double remaining = 0.0;
+// An allocator of whole cache lines: a vector one core writes shares no line with another's data.
+template <class T>
+struct LineAllocator {
+  using value_type = T;
+  LineAllocator() = default;
+  template <class U>
+  LineAllocator(const LineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new((n * sizeof(T) + 63) / 64 * 64, std::align_val_t{64})); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  friend bool operator==(const LineAllocator&, const LineAllocator&) { return true; }
+};
+using LineVector = std::vector<double, LineAllocator<double>>;
+
+// Each column's mass at the start of a step from the slots' totals after the last step's work
+// (for the per-row tally of interruptions, in one part).
+void masses_at_step_start(const std::vector<std::vector<Source>>& sources, const LineVector& total,
+                          std::vector<double>& column_mass) {
   for (std::size_t c = 0; c < sources.size(); ++c) {
     double sum = 0.0;
     for (const Source& s : sources[c]) sum += s.value * total[static_cast<std::size_t>(s.slot)];
     column_mass[c] = sum;
-    remaining += sum;
   }
-  return remaining;
 }
 
-// The step's waiting, interruptions and penalty on its shifted rows, from the columns' masses.
-[[gnu::noinline]] StepTally tally_of_step(const std::vector<MassColumn>& columns, const std::vector<double>& column_mass) {
-  double waiting = 0.0, interruptions = 0.0, penalty = 0.0;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    waiting += columns[c].waiting * column_mass[c];
-    interruptions += columns[c].interruption * column_mass[c];
-    penalty += columns[c].penalty * column_mass[c];
-  }
-  StepTally out;
-  out.waiting = waiting;
-  out.interruptions = interruptions;
-  out.penalty = penalty;
+// The books over the slots' totals `total`, slot by slot as the kernel adds them.
+std::array<double, kBooks> book_sums(const std::vector<double>& weights, const LineVector& total) {
+  std::array<double, kBooks> out{};
+  for (std::size_t a = 0; a < total.size(); ++a)
+    for (std::size_t m = 0; m < kBooks; ++m) out[m] += total[a] * weights[kBooks * a + m];
   return out;
 }
 
@@ -334,7 +368,7 @@ struct Buffer {
 // thread as on two.
 constexpr int kMinRowsToSplit = 128;          // a job of fewer rows stays in one part
 constexpr double kMinCellsToSplit = 40000.0;  // so does a step of fewer terms x rows (some 1.5 us of work, a few hand-overs)
-constexpr double kLowerShare = 0.5;           // the lower part's share of the rows (which also keeps the books; 0.46 to 0.54 measured alike)
+constexpr double kLowerShare = 0.55;  // the lower part's share of the rows (measured fastest of 0.5 to 0.64 on the ERA5 chain)
 
 // Cells [offset, offset + count) from row 0 of slot 0 of a part's buffer.
 struct HaloRows {
@@ -353,33 +387,75 @@ struct alignas(64) StampedLine {
   std::atomic<std::size_t> step{0};
 };
 
+// How many steps of lines and of sums a part keeps (see the driver in run_fused_steps): a part
+// may write its lines of step t once the other has copied those of step t - kLineSets, and the
+// books read a part's sums kBooksBehind steps after it made them.
+constexpr std::size_t kLineSets = 4;
+constexpr std::size_t kBooksBehind = 3;
+constexpr std::size_t kSumSets = 8;  // at least kBooksBehind + 2
+
 // One part's sums of one step.
 struct alignas(64) PartSums {
-  std::vector<double> total;              // per slot: its rows in this part after the step's work
-  double finished = 0.0;                  // completed by the exception runs this part holds
-  double penalty = 0.0;                   // the runs' extra penalty (one part's: from the step's tally on)
-  std::vector<double> finished_by_state;  // `finished` by sea state, where asked for
+  std::array<double, kBooks> books{};  // the next step's books of this part's rows after the step's work
+  double finished = 0.0;               // completed by the exception runs this part holds
+  double penalty = 0.0;                // the runs' extra penalty (one part's: from the step's tally on)
+  LineVector finished_by_state;        // `finished` by sea state, where asked for
 };
+
+// A part's exception runs under one transition matrix, flat, in the order of its runs: what a
+// step reads of them lies together (not behind the columns' own vectors), and the step's sums are
+// made in the same order.
+struct FlatRun {
+  int first = 0;             // its first row: a step of fewer rows skips it
+  std::ptrdiff_t cell = -1;  // its destination cell in the buffers, or -1: the job completes
+  std::size_t target = 0;    // the destination's slot
+  std::size_t state = 0;     // the column's sea state
+  std::size_t sums = 0;      // its shape's sums of slot a are run_sum[sums + a] (and run_weighted)
+  bool weighted = false;     // with an extra penalty
+  std::size_t sources_begin = 0, sources_end = 0;  // its column's sources, in FlatRuns::sources
+};
+struct FlatRuns {
+  std::vector<FlatRun> runs;
+  std::vector<Source> sources;
+};
+
+// One shape's sums as a part makes them: over rows [first, first + count) of each slot it reads.
+struct FlatShape {
+  int first = 0, count = 0;
+  const double* extra_penalty = nullptr;  // per row, or none
+  std::vector<std::size_t> slots;
+  std::size_t sums = 0;  // slot a's sums go to run_sum[sums + a] (and run_weighted)
+};
+
+// Where in its step a part sends its cells: as soon as the slots that hold them are summed, or,
+// where one of those slots reads the other part's cells, after all slots, or, where an exception
+// run writes one of the cells, after the runs.
+enum class SendPoint { after_sent_slots, after_slots, after_runs };
 
 struct alignas(64) Part {
   int block_begin = 0, block_end = 0;  // the blocks of 8 rows from each slot's lead that it sums
   Buffer* buffers[2] = {};             // the rows after step t's work are in buffers[t % 2]; on one thread the parts share them
   std::vector<std::pair<std::size_t, std::size_t>> runs;  // (column, exception run) whose rows it holds, by column
   std::vector<std::size_t> shapes;     // those runs' shapes
+  std::vector<FlatShape> flat_shapes;  // the same, flat
+  std::vector<FlatRuns> flat_runs;     // the runs, flat, under each transition matrix
+  // The order it sums the slots in: order[0, sent_end) hold the cells it sends and read none of
+  // the other part's, order[reading_begin, slots) read the other part's cells, the rest neither.
+  // So on two threads it sums the first, sends, sums the middle while the other's cells come, and
+  // only then waits for them.
+  std::vector<int> order;
+  std::size_t sent_end = 0, reading_begin = 0;
+  SendPoint send_at = SendPoint::after_sent_slots;
   // On two threads: the cells it reads of the other part, in the order the other sends them (the
-  // other part's `halo` is what this one sends). The slots are ordered so that [0, read_first)
-  // hold all it sends: it sums those first and sends them, or, where an exception run writes one
-  // of them, after the runs.
+  // other part's `halo` is what this one sends).
   std::vector<HaloRows> halo;
-  std::size_t read_first = 0;
-  bool send_after_runs = false;
   std::size_t lines = 0;                     // exchange lines a step, at least one (the other part waits on it)
-  std::unique_ptr<StampedLine[]> exchange;  // step t's lines from t % 2 * lines
-  std::vector<double> run_sum, run_weighted;
-  // The step's sums as they are made, then copied to sums[t % 3] in one burst: on two threads the
-  // books read the upper part's a step behind, while it may be summing the step after next.
+  std::unique_ptr<StampedLine[]> exchange;  // step t's lines from t % kLineSets * lines
+  LineVector run_sum, run_weighted;
+  LineVector total;  // per slot: its rows in this part after the last step's work
+  // The step's sums as they are made, then copied to sums[t % kSumSets] in one burst.
   PartSums making;
-  PartSums sums[3];
+  PartSums sums[kSumSets];
 };
 
 // What every part reads and no part writes.
@@ -433,95 +509,171 @@ void claim_line(const void* p) {
 // Sends `cells` (the other part's halo) of the rows after step t's work.
 void send_halo(Part& part, const std::vector<HaloRows>& cells, std::size_t t) {
   const double* rows = part.buffers[t % 2]->base;
-  StampedLine* line = &part.exchange[(t % 2) * part.lines];
+  StampedLine* line = &part.exchange[(t % kLineSets) * part.lines];
   std::size_t cell = 0;
   for (const HaloRows& h : cells)
     for (int r = 0; r < h.count; ++r, ++cell) line[cell / kCellsPerLine].cells[cell % kCellsPerLine] = rows[h.offset + r];
   for (std::size_t l = 0; l < part.lines; ++l) line[l].step.store(t, std::memory_order_release);
 }
 
+// Asks for `from`'s lines of step t to read, without waiting for them: they come while the
+// part sums the slots that do not need them.
+void fetch_lines(const Part& from, std::size_t t) {
+  const StampedLine* line = &from.exchange[(t % kLineSets) * from.lines];
+  for (std::size_t l = 0; l < from.lines; ++l) __builtin_prefetch(&line[l]);
+}
+
 // Waits for the cells `to` reads of `from` after step t's work; false if `stop` is set first.
 bool await_halo(const Part& from, std::size_t t, const std::atomic<bool>& stop) {
-  const StampedLine* line = &from.exchange[(t % 2) * from.lines];
-  if (!wait_for(line[0].step, t, stop)) return false;
-  for (std::size_t l = 1; l < from.lines; ++l) __builtin_prefetch(&line[l]);
-  for (std::size_t l = 1; l < from.lines; ++l)
+  const StampedLine* line = &from.exchange[(t % kLineSets) * from.lines];
+  for (std::size_t l = 0; l < from.lines; ++l)
     if (!wait_for(line[l].step, t, stop)) return false;
   return true;
 }
 
 // Copies them, once there, into `to`'s rows after step t's work.
 void copy_halo(Part& to, const Part& from, std::size_t t) {
-  const StampedLine* line = &from.exchange[(t % 2) * from.lines];
+  const StampedLine* line = &from.exchange[(t % kLineSets) * from.lines];
   double* rows = to.buffers[t % 2]->base;
   std::size_t cell = 0;
   for (const HaloRows& h : to.halo)
     for (int r = 0; r < h.count; ++r, ++cell) rows[h.offset + r] = line[cell / kCellsPerLine].cells[cell % kCellsPerLine];
 }
 
+// Calls `line` on every cache line of a part's sums (the addresses first, then the calls: a
+// line claimed to write is not there to read until it comes).
+template <class Line>
+void for_lines_of(const PartSums& sums, Line line) {
+  const double* by_state = sums.finished_by_state.data();
+  const std::size_t states = sums.finished_by_state.size();
+  line(&sums);
+  line(reinterpret_cast<const char*>(&sums) + sizeof(PartSums) - 1);
+  for (std::size_t s = 0; s < states; s += kLanes) line(by_state + s);
+  if (states > 0) line(by_state + states - 1);
+}
+
+// What a part on two threads works with besides its own: the other part, whose lines it reads,
+// the flag that stops both, and the step of the other's sums the books read next (0: none),
+// which it asks for early.
+struct HandOver {
+  const Part& other;
+  const std::atomic<bool>& stop;
+  std::size_t books_read = 0;
+};
+
 // The part's share of step t's work under `plan`: its blocks of every slot (up to `blocks` from
-// each lead) from the rows after step t - 1's work into buffers[t % 2]; on two threads it sends
-// the cells `send` (the other part's halo), summing the slots that hold them first. Then the
-// exception runs whose rows it holds, a run of rows at a time (a run's rows all go to one place):
-// each shape's sums over the rows of every slot it reads, then each run's as P(i, j) times those.
-// `penalty` is where its penalty sum starts.
-void work_of_part(const StepContext& k, const MatrixPlan& plan, Part& part, std::size_t t, int blocks, int rows, double penalty,
-                  const std::vector<HaloRows>* send) {
+// each lead) from the rows after step t - 1's work into buffers[t % 2]. On two threads (`h`) it
+// sums first the slots that hold the cells it sends and sends them, then the slots that read
+// none of the other part's cells while those come, then waits for them and sums the slots that
+// read them. Then the exception runs whose rows it holds, a run of rows at a time (a run's rows
+// all go to one place): each shape's sums over the rows of every slot it reads, then each run's
+// as P(i, j) times those. The sums include the next step's books (`next_plan`'s weights times
+// the slots' totals). `penalty` is where its penalty sum starts. False where `h`'s stop was set
+// while it waited.
+bool work_of_part(const StepContext& k, const MatrixPlan& plan, const MatrixPlan& next_plan, Part& part, std::size_t t, int blocks,
+                  int rows, double penalty, const HandOver* h) {
   const Buffer& now = *part.buffers[(t - 1) % 2];
   Buffer& next = *part.buffers[t % 2];
-  PartSums& sums = send ? part.making : part.sums[t % 3];
+  PartSums& sums = h ? part.making : part.sums[t % kSumSets];
   const int end = std::min(blocks, part.block_end);
+  std::array<double, kBooks> books{};
   auto sum_slots = [&](std::size_t from, std::size_t to) {
-    sum_of_terms(now.base, next.base, k.stride, part.block_begin, end, k.n, plan.terms.data(), plan.first.data(), k.lead.data(), from,
-                 to, sums.total.data());
+    sum_of_terms(now.base, next.base, k.stride, part.block_begin, end, k.n, plan.terms.data(), plan.first.data(), k.lead.data(),
+                 part.order.data() + from, to - from, part.total.data(), next_plan.books.data(), books.data());
   };
-  const std::size_t first_slots = send ? part.read_first : 0;
-  sum_slots(0, first_slots);
-  if (send && !part.send_after_runs) send_halo(part, *send, t);
-  sum_slots(first_slots, k.slots);
-  for (const std::size_t r : part.shapes) {
-    const RunShape& shape = k.shapes[r];
+  if (!h) {
+    sum_slots(0, k.slots);
+  } else {
+    sum_slots(0, part.sent_end);
+    if (part.send_at == SendPoint::after_sent_slots) send_halo(part, h->other.halo, t);
+    if (t > 1) fetch_lines(h->other, t - 1);
+    if (h->books_read > 0) for_lines_of(h->other.sums[h->books_read % kSumSets], [](const void* p) { __builtin_prefetch(p); });
+    sum_slots(part.sent_end, part.reading_begin);
+    if (t > 1) {  // step 1 reads the state after step 0's work, which both parts have whole
+      if (!await_halo(h->other, t - 1, h->stop)) return false;
+      copy_halo(part, h->other, t - 1);
+    }
+    // The lines it writes next step: the other part has copied what they held.
+    for (std::size_t l = 0; l < part.lines; ++l) claim_line(&part.exchange[((t + 1) % kLineSets) * part.lines + l]);
+    for_lines_of(part.sums[(t + 1) % kSumSets], claim_line);
+    sum_slots(part.reading_begin, k.slots);
+    if (part.send_at == SendPoint::after_slots) send_halo(part, h->other.halo, t);
+  }
+  for (const FlatShape& shape : part.flat_shapes) {
     if (shape.first >= rows) continue;
     const int count = std::min(shape.count, rows - shape.first);
-    for (std::size_t a = 0; a < k.slots; ++a) {
-      if (!shape.read[a]) continue;
+    for (const std::size_t a : shape.slots) {
       const double* x = now.base + static_cast<std::ptrdiff_t>(a) * k.stride + shape.first;
-      part.run_sum[r * k.slots + a] = column_total(x, count);
-      if (!shape.extra_penalty.empty()) part.run_weighted[r * k.slots + a] = weighted_total(x, shape.extra_penalty.data(), count);
+      part.run_sum[shape.sums + a] = column_total(x, count);
+      if (shape.extra_penalty) part.run_weighted[shape.sums + a] = weighted_total(x, shape.extra_penalty, count);
     }
   }
   double finished = 0.0;
   std::fill(sums.finished_by_state.begin(), sums.finished_by_state.end(), 0.0);
-  for (const auto& [c, j] : part.runs) {
-    const MassColumn& col = k.columns[c];
-    const ExceptionRun& e = col.exceptions[j];
+  const FlatRuns& runs = part.flat_runs[plan.index];
+  for (const FlatRun& e : runs.runs) {
     if (e.first >= rows) continue;
-    const double* sum = part.run_sum.data() + e.shape * k.slots;
-    const double* weighted = part.run_weighted.data() + e.shape * k.slots;
+    const double* sum = part.run_sum.data() + e.sums;
+    const double* weighted = part.run_weighted.data() + e.sums;
     double value = 0.0, extra = 0.0;
-    for (const Source& s : plan.sources[c]) {
+    for (std::size_t i = e.sources_begin; i < e.sources_end; ++i) {
+      const Source& s = runs.sources[i];
       value += s.value * sum[s.slot];
-      if (!e.extra_penalty.empty()) extra += s.value * weighted[s.slot];
+      if (e.weighted) extra += s.value * weighted[s.slot];
     }
     if (value == 0.0) continue;
     penalty += extra;
-    if (e.dst >= 0) {
-      next.base[col.target * k.stride + e.dst] += value;
-      sums.total[static_cast<std::size_t>(col.target)] += value;
+    if (e.cell >= 0) {
+      next.base[e.cell] += value;
+      part.total[e.target] += value;
+      const double* w = next_plan.books.data() + kBooks * e.target;
+      for (std::size_t m = 0; m < kBooks; ++m) books[m] += value * w[m];
     } else {
       finished += value;
-      if (k.by_state) sums.finished_by_state[static_cast<std::size_t>(col.state)] += value;
+      if (k.by_state) sums.finished_by_state[e.state] += value;
     }
   }
   sums.finished = finished;
   sums.penalty = penalty;
-  if (!send) return;
-  if (part.send_after_runs) send_halo(part, *send, t);
-  PartSums& out = part.sums[t % 3];
-  std::copy(sums.total.begin(), sums.total.end(), out.total.begin());
+  sums.books = books;
+  if (!h) return true;
+  if (part.send_at == SendPoint::after_runs) send_halo(part, h->other.halo, t);
+  PartSums& out = part.sums[t % kSumSets];
   std::copy(sums.finished_by_state.begin(), sums.finished_by_state.end(), out.finished_by_state.begin());
+  out.books = sums.books;
   out.finished = finished;
   out.penalty = penalty;
+  return true;
+}
+
+// A part's runs and shapes, flat (see FlatRun).
+void flatten_runs(const StepContext& k, const std::vector<MatrixPlan>& plans, Part& part) {
+  for (const std::size_t r : part.shapes) {
+    const RunShape& shape = k.shapes[r];
+    FlatShape flat{shape.first, shape.count, shape.extra_penalty.empty() ? nullptr : shape.extra_penalty.data(), {}, r * k.slots};
+    for (std::size_t a = 0; a < k.slots; ++a)
+      if (shape.read[a]) flat.slots.push_back(a);
+    part.flat_shapes.push_back(std::move(flat));
+  }
+  for (const MatrixPlan& plan : plans) {
+    FlatRuns flat;
+    for (const auto& [c, j] : part.runs) {
+      const MassColumn& col = k.columns[c];
+      const ExceptionRun& e = col.exceptions[j];
+      FlatRun run;
+      run.first = e.first;
+      run.cell = e.dst >= 0 ? col.target * k.stride + e.dst : -1;
+      run.target = static_cast<std::size_t>(col.target);
+      run.state = static_cast<std::size_t>(col.state);
+      run.sums = e.shape * k.slots;
+      run.weighted = !e.extra_penalty.empty();
+      run.sources_begin = flat.sources.size();
+      flat.sources.insert(flat.sources.end(), plan.sources[c].begin(), plan.sources[c].end());
+      run.sources_end = flat.sources.size();
+      flat.runs.push_back(run);
+    }
+    part.flat_runs.push_back(std::move(flat));
+  }
 }
 
 Part part_of_blocks(const StepContext& k, int S, int block_begin, int block_end) {
@@ -530,10 +682,13 @@ Part part_of_blocks(const StepContext& k, int S, int block_begin, int block_end)
   p.block_end = block_end;
   p.run_sum.assign(k.shapes.size() * k.slots, 0.0);
   p.run_weighted.assign(k.shapes.size() * k.slots, 0.0);
-  for (PartSums* s : {&p.sums[0], &p.sums[1], &p.sums[2], &p.making}) {
-    s->total.assign(k.slots, 0.0);
-    if (k.by_state) s->finished_by_state.assign(static_cast<std::size_t>(S), 0.0);
-  }
+  p.total.assign(k.slots, 0.0);
+  for (PartSums& s : p.sums)
+    if (k.by_state) s.finished_by_state.assign(static_cast<std::size_t>(S), 0.0);
+  p.making = p.sums[0];
+  p.order.resize(k.slots);
+  for (std::size_t a = 0; a < k.slots; ++a) p.order[a] = static_cast<int>(a);
+  p.reading_begin = k.slots;
   return p;
 }
 
@@ -581,16 +736,22 @@ std::vector<Part> parts_of_rows(const StepContext& k, const std::vector<MatrixPl
   }
   for (std::size_t r = 0; r < k.shapes.size(); ++r) parts[static_cast<std::size_t>(part_of_shape[r])].shapes.push_back(r);
   // The rows each part's terms read of the other's: the lower part's slot a reads rows up to
-  // b_a - shift of its sources, the upper's from b_a - shift.
+  // b_a - shift of its sources, the upper's from b_a - shift; reads[q][a]: some term of slot a
+  // reads cells of part 1 - q there.
   std::vector<int> lower_reads_to(k.slots, 0), upper_reads_from(k.slots, k.n);
+  std::vector<char> reads[2] = {std::vector<char>(k.slots, 0), std::vector<char>(k.slots, 0)};
   for (std::size_t c = 0; c < k.columns.size(); ++c) {
     const MassColumn& col = k.columns[c];
     if (!col.shifted) continue;
+    const auto target = static_cast<std::size_t>(col.target);
     for (const MatrixPlan& plan : plans)
       for (const Source& s : plan.sources[c]) {
         const auto i = static_cast<std::size_t>(s.slot);
-        lower_reads_to[i] = std::max(lower_reads_to[i], std::min(k.n, b(col.target) - col.shift));
-        upper_reads_from[i] = std::min(upper_reads_from[i], std::max(0, b(col.target) - col.shift));
+        const int lower_to = std::min(k.n, b(col.target) - col.shift), upper_from = std::max(0, b(col.target) - col.shift);
+        lower_reads_to[i] = std::max(lower_reads_to[i], lower_to);
+        upper_reads_from[i] = std::min(upper_reads_from[i], upper_from);
+        if (lower_to > b(s.slot)) reads[0][target] = 1;
+        if (upper_from < b(s.slot)) reads[1][target] = 1;
       }
   }
   for (std::size_t a = 0; a < k.slots; ++a) {
@@ -602,19 +763,33 @@ std::vector<Part> parts_of_rows(const StepContext& k, const std::vector<MatrixPl
   for (std::size_t q = 0; q < 2; ++q) {
     Part& part = parts[q];
     const std::vector<HaloRows>& sent_cells = parts[1 - q].halo;
+    std::vector<char> sends(k.slots, 0);
     std::size_t sent = 0;
     for (const HaloRows& h : sent_cells) {
       sent += static_cast<std::size_t>(h.count);
-      part.read_first = std::max(part.read_first, static_cast<std::size_t>(h.offset / k.stride) + 1);
+      sends[static_cast<std::size_t>(h.offset / k.stride)] = 1;
     }
     part.lines = std::max<std::size_t>(1, (sent + kCellsPerLine - 1) / kCellsPerLine);
-    part.exchange = std::make_unique<StampedLine[]>(2 * part.lines);
+    part.exchange = std::make_unique<StampedLine[]>(kLineSets * part.lines);
+    // The order of the slots: those it sends that read none of the other's cells, those that
+    // neither send nor read, those that read.
+    part.order.clear();
+    for (int group = 0; group < 3; ++group) {
+      for (std::size_t a = 0; a < k.slots; ++a) {
+        const int of = reads[q][a] ? 2 : sends[a] ? 0 : 1;
+        if (of == group) part.order.push_back(static_cast<int>(a));
+      }
+      if (group == 0) part.sent_end = part.order.size();
+      if (group == 1) part.reading_begin = part.order.size();
+    }
+    for (std::size_t a = 0; a < k.slots; ++a)
+      if (sends[a] && reads[q][a]) part.send_at = SendPoint::after_slots;
     for (const auto& [c, j] : part.runs) {  // a run that writes a cell it sends
       const MassColumn& col = k.columns[c];
       if (col.exceptions[j].dst < 0) continue;
       const std::ptrdiff_t cell = col.target * k.stride + col.exceptions[j].dst;
       for (const HaloRows& h : sent_cells)
-        if (cell >= h.offset && cell < h.offset + h.count) part.send_after_runs = true;
+        if (cell >= h.offset && cell < h.offset + h.count) part.send_at = SendPoint::after_runs;
     }
   }
   return parts;
@@ -647,30 +822,6 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     max_shift = std::max(max_shift, col.shift);
     min_shift = std::min(min_shift, col.shift);
   }
-  // Slots read by a shift down (lost work) first, then those read by a shift up (work), then the
-  // rest: a part of the rows ("Two parts of the rows") then sums first the slots whose rows the
-  // other part reads. (No sum's order depends on the slots' order.)
-  {
-    std::vector<int> rank(slots, 2);
-    for (const MassColumn& col : mc) {
-      if (!col.shifted || col.shift == 0) continue;
-      for (const Eigen::MatrixXd& P : process.matrices)
-        for (int i = 0; i < S; ++i) {
-          const int slot = slot_of[static_cast<std::size_t>(column_index(col.on, col.delay, i, L, S))];
-          if (slot < 0 || P(i, col.state) == 0.0) continue;
-          int& r = rank[static_cast<std::size_t>(slot)];
-          r = std::min(r, col.shift < 0 ? 0 : 1);
-        }
-    }
-    std::vector<int> order(slots);
-    for (std::size_t a = 0; a < slots; ++a) order[a] = static_cast<int>(a);
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return rank[static_cast<std::size_t>(x)] < rank[static_cast<std::size_t>(y)]; });
-    std::vector<int> renumbered(slots);
-    for (std::size_t a = 0; a < slots; ++a) renumbered[static_cast<std::size_t>(order[a])] = static_cast<int>(a);
-    for (int& slot : slot_of)
-      if (slot >= 0) slot = renumbered[static_cast<std::size_t>(slot)];
-    for (MassColumn& col : mc) col.target = renumbered[static_cast<std::size_t>(col.target)];
-  }
   // A slot's tiles start `lead` rows up (0 to 7), the shift of most of the columns feeding it
   // modulo 8: its terms' reads then fall on 64-byte boundaries, and only its stores do not. (A
   // read across two cache lines costs two; a slot has several terms to one store.) Rows below
@@ -701,6 +852,7 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   for (std::size_t m = 0; m < plans.size(); ++m) {
     const Eigen::MatrixXd& P = process.matrices[m];
     MatrixPlan& plan = plans[m];
+    plan.index = m;
     std::vector<std::vector<Term>> terms(slots);
     plan.sources.resize(static_cast<std::size_t>(C));
     for (int c = 0; c < C; ++c) {
@@ -714,6 +866,17 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
       if (!col.shifted) continue;
       for (const Source& s : sources)
         terms[static_cast<std::size_t>(col.target)].push_back(Term{s.slot * stride - col.shift, s.value});
+    }
+    plan.books.assign(kBooks * slots, 0.0);
+    for (int c = 0; c < C; ++c) {
+      const MassColumn& col = mc[static_cast<std::size_t>(c)];
+      for (const Source& s : plan.sources[static_cast<std::size_t>(c)]) {
+        double* w = plan.books.data() + kBooks * static_cast<std::size_t>(s.slot);
+        w[remaining_book] += s.value;
+        w[waiting_book] += s.value * col.waiting;
+        w[interruptions_book] += s.value * col.interruption;
+        w[penalty_book] += s.value * col.penalty;
+      }
     }
     plan.first.push_back(0);
     for (const auto& slot_terms : terms) {
@@ -734,17 +897,30 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
         for (const Source& s : plan.sources[c]) shapes[r].read[static_cast<std::size_t>(s.slot)] = 1;
     }
 
+  // What the books write every step, in cache lines of their own (on the heap, aligned and
+  // padded): on two threads the upper part reads what it needs, on this stack, every step.
+  struct alignas(64) Ledger {
+    TimeStepsRun out;
+    RunningSum interruptions, waiting, penalty;
+    std::array<double, kBooks> books{};      // the next step's, from the last step closed
+    LineVector finished, finished_by_state;  // out's, while the steps run
+  };
+  const auto ledger = std::make_unique<Ledger>();
+  TimeStepsRun& out = ledger->out;
+
   // 3. Step 0's work by the reference engine, from the given state.
-  TimeStepsRun out;
   out.one_pass = true;
   if (request.interrupted_by_row) out.interrupted_by_row.assign(static_cast<std::size_t>(R), 0.0);
-  RunningSum interruptions, waiting, penalty;
+  RunningSum& interruptions = ledger->interruptions;
+  RunningSum& waiting = ledger->waiting;
+  RunningSum& penalty = ledger->penalty;
   const long reach = std::max(0L, request.first_progress);
   auto rows_at = [&](std::size_t t) {  // progress rows that can hold mass at the start of step t
     return static_cast<int>(std::min<long>(n, reach + static_cast<long>(t) + 1));
   };
   const StepContext k{mc, shapes, lead, slots, stride, n, request.finished_by_state};
   std::vector<Part> parts = parts_of_rows(k, plans, S, !request.interrupted_by_row, request.always_two_parts);
+  for (Part& part : parts) flatten_runs(k, plans, part);
   const bool two_threads = parts.size() == 2 && thread_count(request.threads, 2) == 2;
   out.row_parts = static_cast<int>(parts.size());
   std::vector<Buffer> buffers;  // two per part on two threads; one pair on one
@@ -754,7 +930,7 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
       if (q == 0 || two_threads) buffers.emplace_back(slots, stride, front);
       parts[q].buffers[b] = &buffers[(two_threads ? 2 * q : 0) + b];
     }
-  std::vector<double> total(slots, 0.0);
+  LineVector total(slots, 0.0);  // the slots' totals after step 0's work
   {
     Eigen::MatrixXd after = Eigen::MatrixXd::Zero(R, 2 * S);
     std::vector<bool> used(static_cast<std::size_t>(2 * S), false);
@@ -781,26 +957,36 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
   }
 
   // 4. The steps.
+  LineVector& finished = ledger->finished;
+  LineVector& finished_by_state = ledger->finished_by_state;
+  finished.assign(out.finished.begin(), out.finished.end());
+  finished_by_state.assign(out.finished_by_state.begin(), out.finished_by_state.end());
   std::vector<double> column_mass(static_cast<std::size_t>(C), 0.0);
   auto plan_of = [&](std::size_t t) -> const MatrixPlan& {
     return plans[process.schedule[(process.offset + t - 1) % process.schedule.size()]];
   };
+  std::array<double, kBooks>& books = ledger->books;
+  books = book_sums(plan_of(1).books, total);
+  parts[0].total = total;
   // Blocks of 8 rows up to those that can hold mass after step t.
   auto blocks_of = [&](std::size_t t) { return (rows_at(t + 1) + kLanes - 1) / kLanes; };
-  // The state at the start of step t, column by column, from the totals after step t - 1's work,
-  // and the step's tally; false where the run ends there.
+  // Step t's tally, from the books of the sums after step t - 1's work; false where the run ends
+  // there.
   auto open_step = [&](std::size_t t, StepTally& step) {
     const MatrixPlan& plan = plan_of(t);
-    const double remaining = masses_at_step_start(plan.sources, total, column_mass);
-    if (remaining < request.tail_tolerance || t == request.max_steps) {
-      out.remaining = remaining;
+    if (books[remaining_book] < request.tail_tolerance || t == request.max_steps) {
+      out.remaining = books[remaining_book];
       return false;
     }
     if (t % 64 == 0) throw_if_interrupted();
-    step = tally_of_step(mc, column_mass);
+    step = StepTally{};
+    step.waiting = books[waiting_book];
+    step.interruptions = books[interruptions_book];
+    step.penalty = books[penalty_book];
     // The interrupted mass row by row, where asked for (the level passages' floor bound; one
     // part): the interrupting columns draw on few sources (the workable states next to the limit).
     if (request.interrupted_by_row) {
+      masses_at_step_start(plan.sources, parts[0].total, column_mass);
       const int rows = rows_at(t);
       const double* now = parts[0].buffers[(t - 1) % 2]->base;
       for (int c = 0; c < C; ++c) {
@@ -815,26 +1001,26 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     }
     return true;
   };
-  // The parts' sums of step t into the slots' totals and the run's tallies.
+  // The parts' sums of step t into the next step's books and the run's tallies.
   auto close_step = [&](std::size_t t, StepTally step) {
-    const PartSums& lower = parts[0].sums[t % 3];
+    const PartSums& lower = parts[0].sums[t % kSumSets];
     step.finished = lower.finished;
     if (parts.size() == 1) {
       step.penalty = lower.penalty;
-      std::copy(lower.total.begin(), lower.total.end(), total.begin());
+      books = lower.books;
     } else {
-      const PartSums& upper = parts[1].sums[t % 3];
-      for (std::size_t a = 0; a < slots; ++a) total[a] = lower.total[a] + upper.total[a];
+      const PartSums& upper = parts[1].sums[t % kSumSets];
+      for (std::size_t m = 0; m < kBooks; ++m) books[m] = lower.books[m] + upper.books[m];
       step.finished += upper.finished;
       step.penalty = (step.penalty + lower.penalty) + upper.penalty;
     }
     if (request.finished_by_state) {
-      const std::size_t at = out.finished.size() * static_cast<std::size_t>(S);
-      out.finished_by_state.resize(at + static_cast<std::size_t>(S), 0.0);
+      const std::size_t at = finished.size() * static_cast<std::size_t>(S);
+      finished_by_state.resize(at + static_cast<std::size_t>(S), 0.0);
       for (const Part& part : parts)
-        for (std::size_t s = 0; s < static_cast<std::size_t>(S); ++s) out.finished_by_state[at + s] += part.sums[t % 3].finished_by_state[s];
+        for (std::size_t s = 0; s < static_cast<std::size_t>(S); ++s) finished_by_state[at + s] += part.sums[t % kSumSets].finished_by_state[s];
     }
-    out.finished.push_back(step.finished);
+    finished.push_back(step.finished);
     interruptions.add(step.interruptions);
     waiting.add(step.waiting);
     penalty.add(step.penalty);
@@ -846,65 +1032,52 @@ std::optional<TimeStepsRun> run_fused_steps(const RuleTable& rules, const std::v
     for (std::size_t t = 1;; ++t) {
       StepTally step;
       if (!open_step(t, step)) break;
-      work_of_part(k, plan_of(t), parts[0], t, blocks_of(t), rows_at(t), parts.size() == 1 ? step.penalty : 0.0, nullptr);
-      if (parts.size() == 2) work_of_part(k, plan_of(t), parts[1], t, blocks_of(t), rows_at(t), 0.0, nullptr);
+      work_of_part(k, plan_of(t), plan_of(t + 1), parts[0], t, blocks_of(t), rows_at(t), parts.size() == 1 ? step.penalty : 0.0, nullptr);
+      if (parts.size() == 2) work_of_part(k, plan_of(t), plan_of(t + 1), parts[1], t, blocks_of(t), rows_at(t), 0.0, nullptr);
       close_step(t, step);
     }
   } else {
-    // The two parts on two threads, a step apart at most. A part's sent cells of step t say more
-    // than the rows: it has copied the other's cells of step t - 1 (so the other may send the next
-    // in their place) and is done with step t - 1 (so its sums of that step may be read). The
-    // upper part waits for the lower's cells of step t - 1, copies them and sums step t. The lower
-    // part sums step t, then waits for the upper's cells of step t, copies them, closes step t - 1
-    // and opens step t, which ends the run where nothing is left (its sums of step t are then
-    // dropped): the books run a step behind, while the other's lines come. Each part claims the
-    // lines it will write at the start of its step.
-    std::atomic<bool> stop{false};
+    // The two parts on two threads. Each sums step t from its rows after step t - 1 and the
+    // other's cells of step t - 1, which it copies in the middle of its step; so a part is at most
+    // about a step ahead of the other. A part's lines of step t say more than the cells: it has
+    // copied the other's lines of step t - 1 and is done with step t - 1. So a part writes its
+    // lines of step t in place of those of step t - kLineSets, which the other has copied, and the
+    // upper part's sums of step t in place of those of step t - kSumSets. The lower part keeps the
+    // books kBooksBehind steps behind: after summing step t it closes step t - 3, from both parts'
+    // sums of it (asked for at the start of the step; the upper part had finished step t - 3
+    // before it sent its cells of step t - 2), and opens step t - 2; a run that ends there drops
+    // the steps summed ahead of it.
+    struct alignas(64) StopFlag {  // a line of its own: the parts read it while they wait
+      std::atomic<bool> set{false};
+    } stop;
     parallel_for(2, 2, [&](std::size_t q) {
       Part& part = parts[q];
-      auto claim_lines = [&](std::size_t t) {
-        for (std::size_t l = 0; l < part.lines; ++l) claim_line(&part.exchange[(t % 2) * part.lines + l]);
-        if (q == 0) return;
-        const PartSums& sums = part.sums[t % 3];
-        claim_line(&sums);
-        for (std::size_t a = 0; a < slots; a += kLanes) claim_line(sums.total.data() + a);
-        claim_line(sums.total.data() + slots - 1);
-      };
+      HandOver h{parts[1 - q], stop.set};
       try {
         if (q == 1) {
-          for (std::size_t t = 1;; ++t) {
-            if (t > 1) {
-              if (!await_halo(parts[0], t - 1, stop)) return;
-              copy_halo(part, parts[0], t - 1);
-            }
-            claim_lines(t);
-            work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, &parts[0].halo);
-          }
+          for (std::size_t t = 1;; ++t)
+            if (!work_of_part(k, plan_of(t), plan_of(t + 1), part, t, blocks_of(t), rows_at(t), 0.0, &h)) return;
         }
         StepTally pending;
         for (std::size_t t = 1;; ++t) {
-          claim_lines(t);
-          work_of_part(k, plan_of(t), part, t, blocks_of(t), rows_at(t), 0.0, &parts[1].halo);
-          if (!await_halo(parts[1], t, stop)) return;
-          if (t > 1) {  // the books read them next
-            const PartSums& upper = parts[1].sums[(t - 1) % 3];
-            for (std::size_t a = 0; a < slots; a += kLanes) __builtin_prefetch(upper.total.data() + a);
-          }
-          copy_halo(part, parts[1], t);
-          if (t > 1) close_step(t - 1, pending);
-          if (!open_step(t, pending)) break;
+          h.books_read = t > kBooksBehind ? t - kBooksBehind : 0;
+          if (!work_of_part(k, plan_of(t), plan_of(t + 1), part, t, blocks_of(t), rows_at(t), 0.0, &h)) return;
+          if (t > kBooksBehind) close_step(t - kBooksBehind, pending);
+          if (t + 1 > kBooksBehind && !open_step(t + 1 - kBooksBehind, pending)) break;
         }
-        stop.store(true, std::memory_order_release);
+        stop.set.store(true, std::memory_order_release);
       } catch (...) {
-        stop.store(true, std::memory_order_release);
+        stop.set.store(true, std::memory_order_release);
         throw;
       }
     });
   }
+  out.finished.assign(finished.begin(), finished.end());
+  out.finished_by_state.assign(finished_by_state.begin(), finished_by_state.end());
   out.interruptions = interruptions.value();
   out.waiting_steps = waiting.value();
   out.penalty_steps = penalty.value();
-  return out;
+  return std::move(out);
 }
 
 }  // namespace workability::jobs::detail

@@ -175,7 +175,7 @@ TEST(OnePassSteps, EqualTheReferenceFromPartWayUpAndByState) {
 TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
   const auto marin = climate::read_climate((test::source_dir() / "climates/northsea-marin1986").string());
   const auto process = climate::stationary_process(marin.require_chain());
-  for (const std::size_t limit : {std::size_t{1}, std::size_t{2}, std::size_t{50}}) {
+  for (const std::size_t limit : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{4}, std::size_t{50}}) {
     Case c;
     c.process = &process;
     c.start = climate::stationary_distribution(process.matrices.front());
@@ -187,7 +187,8 @@ TEST(OnePassSteps, StopAtTheStepLimitAsTheReferenceDoes) {
     EXPECT_EQ(reference.finished.size(), limit);
     EXPECT_GT(fast.remaining, 0.5);
     expect_same_run(fast, reference, "limit " + std::to_string(limit));
-    // Two threads sum a step ahead of the books: the step beyond the limit is dropped.
+    // Two threads sum steps ahead of the books (they close step t - 3 after summing step t): the
+    // steps beyond the limit are dropped.
     const auto parted = expect_same_in_two_parts(c, reference, "limit " + std::to_string(limit));
     EXPECT_EQ(parted.row_parts, 2);
     EXPECT_EQ(parted.finished.size(), limit);  // and so the two-thread run's, identical to it
